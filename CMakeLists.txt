@@ -1,0 +1,64 @@
+# Mesh_gradation: anisotropic mesh gradation control for CGAL-style meshes.
+cmake_minimum_required(VERSION 3.16)
+project(CGAL_Mesh_gradation VERSION 0.1.0 LANGUAGES CXX)
+
+# Pitfall (CGAL 5.5.1): testing must be enabled before find_package(CGAL).
+include(CTest)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost REQUIRED)
+
+option(MESH_GRADATION_WARNINGS_AS_ERRORS "Treat warnings of the project's own targets as errors" OFF)
+option(MESH_GRADATION_BUILD_EXAMPLES "Build the examples" ON)
+option(MESH_GRADATION_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+# The library: header only.
+add_library(CGAL_Mesh_gradation INTERFACE)
+add_library(CGAL::Mesh_gradation ALIAS CGAL_Mesh_gradation)
+target_include_directories(CGAL_Mesh_gradation INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(CGAL_Mesh_gradation INTERFACE cxx_std_17)
+target_link_libraries(CGAL_Mesh_gradation INTERFACE CGAL::CGAL Eigen3::Eigen)
+set_target_properties(CGAL_Mesh_gradation PROPERTIES EXPORT_NAME Mesh_gradation)
+
+# Flags for the project's own executables (tests, examples, benchmarks), not for users.
+add_library(mesh_gradation_project_flags INTERFACE)
+target_compile_options(mesh_gradation_project_flags INTERFACE -Wall -Wextra
+  $<$<BOOL:${MESH_GRADATION_WARNINGS_AS_ERRORS}>:-Werror>)
+
+set(MESH_GRADATION_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+if(BUILD_TESTING)
+  add_subdirectory(test)
+endif()
+if(MESH_GRADATION_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(MESH_GRADATION_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark)
+endif()
+
+# Installation and a CMake package, so that find_package(CGAL_Mesh_gradation) works.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS CGAL_Mesh_gradation EXPORT CGAL_Mesh_gradationTargets)
+set(MESH_GRADATION_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_Mesh_gradation)
+install(EXPORT CGAL_Mesh_gradationTargets NAMESPACE CGAL:: DESTINATION ${MESH_GRADATION_CMAKE_DIR})
+configure_package_config_file(cmake/CGAL_Mesh_gradationConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/CGAL_Mesh_gradationConfig.cmake
+  INSTALL_DESTINATION ${MESH_GRADATION_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/CGAL_Mesh_gradationConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/CGAL_Mesh_gradationConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/CGAL_Mesh_gradationConfigVersion.cmake
+        DESTINATION ${MESH_GRADATION_CMAKE_DIR})

@@ -1,0 +1,31 @@
+// Copyright (c) 2026 The Mesh_gradation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_MESH_GRADATION_GRADATION_REPORT_H
+#define CGAL_MESH_GRADATION_GRADATION_REPORT_H
+
+#include <cstddef>
+
+namespace CGAL {
+namespace Mesh_gradation {
+
+/// What a gradation run did. Returned by `grade_size_field()` and `grade_metric_field()`.
+struct Gradation_report
+{
+  /// `true` when the field reached the fixed point (every edge satisfies the
+  /// gradation bound); `false` only when a cap on edge visits stopped the run.
+  bool converged = true;
+  /// Number of edge examinations. For `grade_size_field()` each edge is examined
+  /// once from each end (two per edge); for tensors, once per queue visit.
+  std::size_t edge_visits = 0;
+  /// Number of vertices whose value was changed.
+  std::size_t modified_vertices = 0;
+  /// Number of vertices and of distinct non-loop edges of the graph.
+  std::size_t number_of_vertices = 0;
+  std::size_t number_of_edges = 0;
+};
+
+} // namespace Mesh_gradation
+} // namespace CGAL
+
+#endif // CGAL_MESH_GRADATION_GRADATION_REPORT_H

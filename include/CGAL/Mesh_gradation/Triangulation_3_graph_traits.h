@@ -1,0 +1,115 @@
+// Copyright (c) 2026 The Mesh_gradation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Gradation on CGAL's 3D triangulations, which have no Boost graph traits:
+// `Triangulation_3`, `Delaunay_triangulation_3`, `Regular_triangulation_3`
+// (and any class derived from `Triangulation_3`), and complexes that expose
+// one through `triangulation()`, such as `Mesh_complex_3_in_triangulation_3`.
+// Only finite vertices and finite edges take part; the vertex descriptor is
+// `Vertex_handle`; a weighted point contributes its bare point.
+
+#ifndef CGAL_MESH_GRADATION_TRIANGULATION_3_GRAPH_TRAITS_H
+#define CGAL_MESH_GRADATION_TRIANGULATION_3_GRAPH_TRAITS_H
+
+#include <CGAL/Mesh_gradation/Gradation_graph_traits.h>
+
+#include <CGAL/Triangulation_3.h>
+#include <CGAL/property_map.h>
+
+#include <type_traits>
+#include <utility>
+
+namespace CGAL {
+namespace Mesh_gradation {
+namespace internal {
+
+template <class T, class = void>
+struct Is_triangulation_3 : std::false_type {};
+
+template <class T>
+struct Is_triangulation_3<T, std::void_t<typename T::Geom_traits,
+                                         typename T::Triangulation_data_structure,
+                                         typename T::Lock_data_structure> >
+  : std::is_base_of<CGAL::Triangulation_3<typename T::Geom_traits,
+                                          typename T::Triangulation_data_structure,
+                                          typename T::Lock_data_structure>, T>
+{};
+
+template <class T, class = void>
+struct Is_complex_of_triangulation_3 : std::false_type {};
+
+template <class T>
+struct Is_complex_of_triangulation_3<T, std::void_t<decltype(std::declval<const T&>().triangulation())> >
+  : Is_triangulation_3<std::decay_t<decltype(std::declval<const T&>().triangulation())> >
+{};
+
+/// Reads `v->point()`: a `Point_3`, or a `Weighted_point_3` whose bare point
+/// the geometric traits extract.
+template <class Triangulation>
+struct Triangulation_3_vertex_point_map
+{
+  typedef typename Triangulation::Vertex_handle key_type;
+  typedef typename Triangulation::Point value_type;
+  typedef const value_type& reference;
+  typedef boost::readable_property_map_tag category;
+
+  friend reference get(const Triangulation_3_vertex_point_map&, const key_type& v)
+  {
+    return v->point();
+  }
+};
+
+template <class Triangulation>
+struct Triangulation_3_graph_traits_base
+{
+  typedef typename Triangulation::Vertex_handle vertex_descriptor;
+
+  static auto vertices(const Triangulation& tr) { return tr.finite_vertex_handles(); }
+
+  template <class EdgeFunction>
+  static void for_each_edge(const Triangulation& tr, EdgeFunction&& f)
+  {
+    for(const auto& e : tr.finite_edges())
+      f(e.first->vertex(e.second), e.first->vertex(e.third));
+  }
+
+  static Triangulation_3_vertex_point_map<Triangulation> vertex_point_map(const Triangulation&)
+  {
+    return {};
+  }
+};
+
+} // namespace internal
+
+/// Model of `GradationGraphTraits` for CGAL's 3D triangulations.
+template <class Triangulation>
+struct Gradation_graph_traits<Triangulation,
+                              std::enable_if_t<internal::Is_triangulation_3<Triangulation>::value> >
+  : internal::Triangulation_3_graph_traits_base<Triangulation>
+{};
+
+/// Model of `GradationGraphTraits` for a complex holding a 3D triangulation,
+/// such as `Mesh_complex_3_in_triangulation_3`: it grades the triangulation.
+template <class Complex>
+struct Gradation_graph_traits<Complex,
+                              std::enable_if_t<internal::Is_complex_of_triangulation_3<Complex>::value> >
+{
+  typedef std::decay_t<decltype(std::declval<const Complex&>().triangulation())> Triangulation;
+  typedef internal::Triangulation_3_graph_traits_base<Triangulation> Base;
+  typedef typename Base::vertex_descriptor vertex_descriptor;
+
+  static auto vertices(const Complex& c) { return Base::vertices(c.triangulation()); }
+
+  template <class EdgeFunction>
+  static void for_each_edge(const Complex& c, EdgeFunction&& f)
+  {
+    Base::for_each_edge(c.triangulation(), f);
+  }
+
+  static auto vertex_point_map(const Complex& c) { return Base::vertex_point_map(c.triangulation()); }
+};
+
+} // namespace Mesh_gradation
+} // namespace CGAL
+
+#endif // CGAL_MESH_GRADATION_TRIANGULATION_3_GRAPH_TRAITS_H

@@ -1,0 +1,162 @@
+// Copyright (c) 2026 The Mesh_gradation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_MESH_GRADATION_GRADE_SIZE_FIELD_H
+#define CGAL_MESH_GRADATION_GRADE_SIZE_FIELD_H
+
+#include <CGAL/Mesh_gradation/Gradation_graph_traits.h>
+#include <CGAL/Mesh_gradation/Gradation_report.h>
+#include <CGAL/Mesh_gradation/Invalid_input_error.h>
+#include <CGAL/Mesh_gradation/internal/Graph_snapshot.h>
+#include <CGAL/Mesh_gradation/internal/error_messages.h>
+#include <CGAL/Mesh_gradation/internal/exact_size_gradation.h>
+#include <CGAL/Mesh_gradation/parameters.h>
+
+#include <CGAL/number_utils.h>
+
+#include <boost/property_map/property_map.hpp>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_gradation {
+
+namespace internal {
+
+/// The global ratio gamma0, checked: finite and > 1.
+template <class NamedParameters>
+double checked_gradation_ratio(const NamedParameters& np, const char* function_name)
+{
+  const double gamma0 = CGAL::parameters::choose_parameter(
+    CGAL::parameters::get_parameter(np, Mesh_gradation::internal_np::gradation_ratio), 1.5);
+  if(!(gamma0 > 1.) || !std::isfinite(gamma0))
+    throw Invalid_input_error(std::string(function_name) + ": gradation_ratio is " +
+                                describe_value(gamma0) + "; it must be finite and > 1",
+                              "gradation_ratio");
+  return gamma0;
+}
+
+/// ln(gamma) of each vertex from a vertex_gradation_ratio_map, checked.
+template <class Snapshot, class RatioMap>
+std::vector<double> checked_vertex_log_ratios(const Snapshot& s, const RatioMap& ratios,
+                                              const char* function_name)
+{
+  std::vector<double> log_ratio(s.number_of_vertices());
+  for(std::size_t i = 0; i < log_ratio.size(); ++i) {
+    const double gamma = CGAL::to_double(get(ratios, s.vertices[i]));
+    if(!(gamma > 1.) || !std::isfinite(gamma))
+      throw Invalid_input_error(std::string(function_name) + ": " +
+                                  describe_vertex(i, s.graph.position[i]) +
+                                  " has gradation ratio " + describe_value(gamma) +
+                                  " in vertex_gradation_ratio_map; it must be finite and > 1",
+                                "vertex_gradation_ratio_map", i,
+                                {s.graph.position[i].begin(), s.graph.position[i].end()});
+    log_ratio[i] = std::log(gamma);
+  }
+  return log_ratio;
+}
+
+/// One flag per vertex from a vertex_is_frozen_map, or none.
+template <class Snapshot, class NamedParameters>
+std::vector<unsigned char> frozen_flags(const Snapshot& s, const NamedParameters& np)
+{
+  std::vector<unsigned char> frozen;
+  if constexpr(!CGAL::parameters::is_default_parameter<
+                 NamedParameters, Mesh_gradation::internal_np::vertex_is_frozen_t>::value) {
+    const auto frozen_map = CGAL::parameters::get_parameter(np, Mesh_gradation::internal_np::vertex_is_frozen);
+    frozen.resize(s.number_of_vertices());
+    for(std::size_t i = 0; i < frozen.size(); ++i)
+      frozen[i] = get(frozen_map, s.vertices[i]) ? 1 : 0;
+  }
+  return frozen;
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgMeshGradationRef
+
+Grades a scalar size field on the vertices of `g` in place: afterwards every
+edge `pq` of length `L` satisfies `|h(p) - h(q)| <= L ln(gamma0)` (the
+gradation measure `gamma = exp(|h(p) - h(q)| / L)` is at most `gamma0`), sizes
+are only ever reduced, and the result is the largest such field below the
+input: `h(v) = min_u h0(u) + ln(gamma0) dist_G(u, v)`, computed exactly by
+multi-source Dijkstra (each vertex settled once).
+
+\tparam Graph a type with a model of `GradationGraphTraits`: any graph with
+        Boost graph traits, a CGAL 3D triangulation, a `Mesh_complex_3_in_triangulation_3`,
+        or a user type with a specialization of `Gradation_graph_traits`.
+\tparam SizeMap a model of `ReadWritePropertyMap` from the vertex descriptor to a number.
+
+\param g the graph; only finite vertices and edges of triangulations take part.
+\param sizes the size field, graded in place. Left untouched if an exception is thrown.
+\param np optional named parameters among:
+  - `gradation_ratio(double)`: gamma0, finite and > 1; default 1.5.
+  - `vertex_gradation_ratio_map(map)`: a per-vertex gamma (finite, > 1) that replaces
+    gamma0; an edge uses the smaller ratio of its two ends.
+  - `vertex_is_frozen_map(map)`: vertex -> bool; a frozen vertex keeps its size and
+    still acts as a source; nothing propagates through it.
+  - `vertex_point_map(map)`: vertex -> point; default: the graph's own points.
+  - `vertex_index_map(map)`: vertex -> distinct integer in [0, n); only used to find
+    vertices fast; default: the graph's own indices or handles.
+  - `geom_traits(traits)`: computes edge lengths; default: the point's kernel.
+
+\returns a `Gradation_report` (always `converged`; two `edge_visits` per edge).
+\throws Invalid_input_error for gamma0 or a vertex ratio that is not finite and > 1,
+        a size that is not finite and > 0, a non-finite point, inconsistent vertex indices.
+        An empty graph is not an error: nothing to do.
+*/
+template <class Graph, class SizeMap, class NamedParameters = parameters::Default_named_parameters>
+Gradation_report grade_size_field(const Graph& g, SizeMap sizes,
+                                  const NamedParameters& np = parameters::default_values())
+{
+  constexpr const char* function_name = "CGAL::Mesh_gradation::grade_size_field";
+  typedef typename boost::property_traits<SizeMap>::value_type Size;
+
+  const double gamma0 = internal::checked_gradation_ratio(np, function_name);
+  const internal::Graph_snapshot<Graph, NamedParameters> snapshot(g, np, function_name);
+  const std::size_t n = snapshot.number_of_vertices();
+
+  std::vector<double> h(n);
+  for(std::size_t i = 0; i < n; ++i) {
+    h[i] = CGAL::to_double(get(sizes, snapshot.vertices[i]));
+    if(!(h[i] > 0.) || !std::isfinite(h[i]))
+      throw Invalid_input_error(std::string(function_name) + ": " +
+                                  internal::describe_vertex(i, snapshot.graph.position[i]) +
+                                  " has size " + internal::describe_value(h[i]) +
+                                  "; sizes must be finite and > 0",
+                                "sizes", i,
+                                {snapshot.graph.position[i].begin(), snapshot.graph.position[i].end()});
+  }
+  const std::vector<double> input = h;
+  const std::vector<unsigned char> frozen = internal::frozen_flags(snapshot, np);
+
+  Gradation_report report;
+  report.number_of_vertices = n;
+  report.number_of_edges = snapshot.graph.number_of_edges();
+  if constexpr(!parameters::is_default_parameter<NamedParameters,
+                                                 internal_np::vertex_gradation_ratio_t>::value) {
+    const std::vector<double> log_ratio = internal::checked_vertex_log_ratios(
+      snapshot, parameters::get_parameter(np, internal_np::vertex_gradation_ratio), function_name);
+    report.edge_visits = internal::grade_sizes_exactly(
+      snapshot.graph, internal::Vertex_growth_rate{&log_ratio}, frozen, h);
+  } else {
+    report.edge_visits = internal::grade_sizes_exactly(
+      snapshot.graph, internal::Uniform_growth_rate{std::log(gamma0)}, frozen, h);
+  }
+
+  // Commit: only now is the caller's map written, and only where a size shrank.
+  for(std::size_t i = 0; i < n; ++i)
+    if(h[i] < input[i]) {
+      put(sizes, snapshot.vertices[i], Size(h[i]));
+      ++report.modified_vertices;
+    }
+  return report;
+}
+
+} // namespace Mesh_gradation
+} // namespace CGAL
+
+#endif // CGAL_MESH_GRADATION_GRADE_SIZE_FIELD_H

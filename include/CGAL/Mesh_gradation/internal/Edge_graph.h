@@ -1,0 +1,45 @@
+// Copyright (c) 2026 The Mesh_gradation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The compact snapshot of a graph on which every gradation algorithm runs:
+// vertices numbered 0..n-1 in the graph's vertex enumeration, each one's
+// neighbours sorted by number (compressed sparse rows, both directions of each
+// edge), the Euclidean length of each arc, and the vertices' coordinates.
+// Sorted neighbour lists give the canonical edge order for free: the arcs
+// (u, v) with u < v, in row order, list the edges sorted by (smaller, larger)
+// vertex number.
+
+#ifndef CGAL_MESH_GRADATION_INTERNAL_EDGE_GRAPH_H
+#define CGAL_MESH_GRADATION_INTERNAL_EDGE_GRAPH_H
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_gradation {
+namespace internal {
+
+template <int Dimension>
+struct Edge_graph
+{
+  typedef std::uint32_t Vertex_id;
+  static constexpr int dimension = Dimension;
+
+  /// arcs of vertex u: [row_begin[u], row_begin[u+1])
+  std::vector<std::size_t> row_begin{0};
+  std::vector<Vertex_id> arc_target;
+  std::vector<double> arc_length;
+  std::vector<std::array<double, Dimension> > position;
+
+  std::size_t number_of_vertices() const { return row_begin.size() - 1; }
+  std::size_t number_of_arcs() const { return arc_target.size(); }
+  std::size_t number_of_edges() const { return arc_target.size() / 2; }
+};
+
+} // namespace internal
+} // namespace Mesh_gradation
+} // namespace CGAL
+
+#endif // CGAL_MESH_GRADATION_INTERNAL_EDGE_GRAPH_H

@@ -1,0 +1,220 @@
+// Copyright (c) 2026 The Mesh_gradation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Maps a vertex descriptor to its number (its position in the graph's vertex
+// enumeration), fast, for the kinds of descriptors meshes use:
+//  - a user's `vertex_index_map`, or an integral descriptor (Surface_mesh,
+//    adjacency_list with vecS, plain indices): a direct table;
+//  - a handle (triangulations, Polyhedron_3, Linear_cell_complex): elements
+//    live in a few large blocks, so the table is a short list of address runs
+//    searched with a one-entry cache (no hashing of a million pointers);
+//  - anything else: a hash map.
+
+#ifndef CGAL_MESH_GRADATION_INTERNAL_VERTEX_NUMBERING_H
+#define CGAL_MESH_GRADATION_INTERNAL_VERTEX_NUMBERING_H
+
+#include <boost/functional/hash.hpp>
+#include <boost/property_map/property_map.hpp>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <type_traits>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_gradation {
+namespace internal {
+
+constexpr std::uint32_t no_number = (std::numeric_limits<std::uint32_t>::max)();
+
+/// Numbers keyed by a dense integer key.
+class Dense_numbering
+{
+public:
+  /// Returns false if `key` was given a number already.
+  bool insert(std::size_t key, std::uint32_t number)
+  {
+    if(key >= table_.size())
+      table_.resize((std::max)(key + 1, 2 * table_.size()), no_number);
+    if(table_[key] != no_number)
+      return false;
+    table_[key] = number;
+    return true;
+  }
+  std::uint32_t find(std::size_t key) const
+  {
+    return key < table_.size() ? table_[key] : no_number;
+  }
+
+private:
+  std::vector<std::uint32_t> table_;
+};
+
+/// Numbers keyed by the address of an element of type T.
+template <class T>
+class Address_numbering
+{
+  struct Run
+  {
+    std::uintptr_t first_address;
+    std::uint32_t first_number;
+    std::uint32_t count;
+  };
+
+public:
+  bool insert(const T* element, std::uint32_t number)
+  {
+    const std::uintptr_t a = reinterpret_cast<std::uintptr_t>(element);
+    if(!runs_.empty()) {
+      Run& last = runs_.back();
+      if(a == last.first_address + stride * last.count &&
+         number == last.first_number + last.count) {
+        ++last.count;
+        return true;
+      }
+    }
+    sorted_ = false;
+    runs_.push_back(Run{a, number, 1});
+    return true;
+  }
+
+  /// Sorts the runs by address; duplicates are reported by `has_overlap()`.
+  void finish()
+  {
+    std::sort(runs_.begin(), runs_.end(),
+              [](const Run& x, const Run& y) { return x.first_address < y.first_address; });
+    sorted_ = true;
+  }
+
+  bool has_overlap() const
+  {
+    for(std::size_t i = 1; i < runs_.size(); ++i)
+      if(runs_[i].first_address < runs_[i - 1].first_address + stride * runs_[i - 1].count)
+        return true;
+    return false;
+  }
+
+  std::uint32_t find(const T* element) const
+  {
+    const std::uintptr_t a = reinterpret_cast<std::uintptr_t>(element);
+    if(last_ < runs_.size() && contains(runs_[last_], a))
+      return number_in(runs_[last_], a);
+    auto it = std::upper_bound(runs_.begin(), runs_.end(), a,
+                               [](std::uintptr_t x, const Run& r) { return x < r.first_address; });
+    if(it == runs_.begin())
+      return no_number;
+    --it;
+    if(!contains(*it, a))
+      return no_number;
+    last_ = std::size_t(it - runs_.begin());
+    return number_in(*it, a);
+  }
+
+  std::size_t number_of_runs() const { return runs_.size(); }
+
+private:
+  static constexpr std::uintptr_t stride = sizeof(T);
+  static bool contains(const Run& r, std::uintptr_t a)
+  {
+    return a >= r.first_address && a < r.first_address + stride * r.count &&
+           (a - r.first_address) % stride == 0;
+  }
+  static std::uint32_t number_in(const Run& r, std::uintptr_t a)
+  {
+    return r.first_number + std::uint32_t((a - r.first_address) / stride);
+  }
+
+  std::vector<Run> runs_;
+  bool sorted_ = true;
+  mutable std::size_t last_ = 0;
+};
+
+template <class D, class = void>
+struct Is_handle : std::false_type {};
+template <class D>
+struct Is_handle<D, std::void_t<decltype(&*std::declval<const D&>())> >
+  : std::negation<std::is_void<std::remove_pointer_t<D> > > {};
+
+template <class D, bool IsHandle>
+struct Element_of { typedef int type; };
+template <class D>
+struct Element_of<D, true>
+{
+  typedef std::remove_const_t<std::remove_reference_t<decltype(*std::declval<const D&>())> > type;
+};
+
+/// Descriptor -> number, choosing the fastest table for the descriptor type.
+/// `IndexMap` is `void` when the caller gave no vertex index map.
+template <class VertexDescriptor, class IndexMap = void>
+class Vertex_numbering
+{
+  static constexpr bool use_index_map = !std::is_void<IndexMap>::value;
+  static constexpr bool use_integer = !use_index_map &&
+                                      std::is_convertible<VertexDescriptor, std::size_t>::value &&
+                                      !std::is_pointer<VertexDescriptor>::value;
+  static constexpr bool use_address = !use_index_map && !use_integer &&
+                                      Is_handle<VertexDescriptor>::value;
+
+  typedef std::conditional_t<use_index_map, IndexMap, int> Index_map_or_nothing;
+
+  typedef typename Element_of<VertexDescriptor, use_address>::type Element;
+
+public:
+  Vertex_numbering() = default;
+  explicit Vertex_numbering(const Index_map_or_nothing& index_map) : index_map_(index_map) {}
+
+  /// Returns false if v (or its index) was numbered before.
+  bool insert(const VertexDescriptor& v, std::uint32_t number)
+  {
+    if constexpr(use_index_map) {
+      return dense_.insert(static_cast<std::size_t>(get(index_map_, v)), number);
+    } else if constexpr(use_integer) {
+      return dense_.insert(static_cast<std::size_t>(v), number);
+    } else if constexpr(use_address) {
+      return address_.insert(&*v, number);
+    } else {
+      return hashed_.emplace(v, number).second;
+    }
+  }
+
+  /// Returns false if two vertices share a key.
+  bool finish()
+  {
+    if constexpr(use_address) {
+      address_.finish();
+      return !address_.has_overlap();
+    }
+    return true;
+  }
+
+  std::uint32_t find(const VertexDescriptor& v) const
+  {
+    if constexpr(use_index_map) {
+      return dense_.find(static_cast<std::size_t>(get(index_map_, v)));
+    } else if constexpr(use_integer) {
+      return dense_.find(static_cast<std::size_t>(v));
+    } else if constexpr(use_address) {
+      return address_.find(&*v);
+    } else {
+      auto it = hashed_.find(v);
+      return it == hashed_.end() ? no_number : it->second;
+    }
+  }
+
+private:
+  Index_map_or_nothing index_map_{};
+  Dense_numbering dense_;
+  Address_numbering<Element> address_;
+  std::unordered_map<VertexDescriptor, std::uint32_t, boost::hash<VertexDescriptor> > hashed_;
+};
+
+} // namespace internal
+} // namespace Mesh_gradation
+} // namespace CGAL
+
+#endif // CGAL_MESH_GRADATION_INTERNAL_VERTEX_NUMBERING_H

@@ -1,0 +1,9 @@
+# One executable per topic, several cases each (CGAL translation units compile slowly).
+function(mesh_gradation_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags ${ARGN})
+  target_compile_definitions(${name} PRIVATE MESH_GRADATION_DATA_DIR="${MESH_GRADATION_DATA_DIR}")
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+mesh_gradation_test(test_size_field)
