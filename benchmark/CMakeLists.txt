@@ -1,0 +1,4 @@
+# Benchmarks: built with the project's own flags (-Wall -Wextra, -Werror with
+# MESH_GRADATION_WARNINGS_AS_ERRORS). Not run by ctest; see README.md.
+add_executable(bench_size_field bench_size_field.cpp)
+target_link_libraries(bench_size_field PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)

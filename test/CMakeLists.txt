@@ -7,3 +7,4 @@ function(mesh_gradation_test name)
 endfunction()
 
 mesh_gradation_test(test_size_field)
+mesh_gradation_test(test_mesh_types)

@@ -23,16 +23,19 @@ namespace CGAL {
 namespace Mesh_gradation {
 namespace internal {
 
+// A 3D triangulation: cells, and finite vertices and edges to enumerate.
+// (Template arguments cannot be matched: Triangulation_3<K> and its base
+// spelled with resolved defaults are different types.)
 template <class T, class = void>
 struct Is_triangulation_3 : std::false_type {};
 
 template <class T>
-struct Is_triangulation_3<T, std::void_t<typename T::Geom_traits,
-                                         typename T::Triangulation_data_structure,
-                                         typename T::Lock_data_structure> >
-  : std::is_base_of<CGAL::Triangulation_3<typename T::Geom_traits,
-                                          typename T::Triangulation_data_structure,
-                                          typename T::Lock_data_structure>, T>
+struct Is_triangulation_3<T, std::void_t<typename T::Cell_handle,
+                                         typename T::Vertex_handle,
+                                         decltype(std::declval<const T&>().finite_edges()),
+                                         decltype(std::declval<const T&>().finite_vertex_handles()),
+                                         decltype(std::declval<const T&>().infinite_vertex())> >
+  : std::true_type
 {};
 
 template <class T, class = void>
