@@ -1,0 +1,11 @@
+# Every example is built and run by CTest.
+function(mesh_gradation_example name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
+  if(BUILD_TESTING)
+    add_test(NAME example_${name} COMMAND ${name} ${ARGN})
+  endif()
+endfunction()
+
+mesh_gradation_example(grade_size_field_2 1.5 20000)
+mesh_gradation_example(user_mesh_type)
