@@ -8,3 +8,4 @@ endfunction()
 
 mesh_gradation_test(test_size_field)
 mesh_gradation_test(test_mesh_types)
+mesh_gradation_test(test_metric_kernel)

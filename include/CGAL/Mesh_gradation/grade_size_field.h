@@ -8,6 +8,7 @@
 #include <CGAL/Mesh_gradation/Gradation_report.h>
 #include <CGAL/Mesh_gradation/Invalid_input_error.h>
 #include <CGAL/Mesh_gradation/internal/Graph_snapshot.h>
+#include <CGAL/Mesh_gradation/internal/common_parameters.h>
 #include <CGAL/Mesh_gradation/internal/error_messages.h>
 #include <CGAL/Mesh_gradation/internal/exact_size_gradation.h>
 #include <CGAL/Mesh_gradation/parameters.h>
@@ -23,57 +24,6 @@
 namespace CGAL {
 namespace Mesh_gradation {
 
-namespace internal {
-
-/// The global ratio gamma0, checked: finite and > 1.
-template <class NamedParameters>
-double checked_gradation_ratio(const NamedParameters& np, const char* function_name)
-{
-  const double gamma0 = CGAL::parameters::choose_parameter(
-    CGAL::parameters::get_parameter(np, Mesh_gradation::internal_np::gradation_ratio), 1.5);
-  if(!(gamma0 > 1.) || !std::isfinite(gamma0))
-    throw Invalid_input_error(std::string(function_name) + ": gradation_ratio is " +
-                                describe_value(gamma0) + "; it must be finite and > 1",
-                              "gradation_ratio");
-  return gamma0;
-}
-
-/// ln(gamma) of each vertex from a vertex_gradation_ratio_map, checked.
-template <class Snapshot, class RatioMap>
-std::vector<double> checked_vertex_log_ratios(const Snapshot& s, const RatioMap& ratios,
-                                              const char* function_name)
-{
-  std::vector<double> log_ratio(s.number_of_vertices());
-  for(std::size_t i = 0; i < log_ratio.size(); ++i) {
-    const double gamma = CGAL::to_double(get(ratios, s.vertices[i]));
-    if(!(gamma > 1.) || !std::isfinite(gamma))
-      throw Invalid_input_error(std::string(function_name) + ": " +
-                                  describe_vertex(i, s.graph.position[i]) +
-                                  " has gradation ratio " + describe_value(gamma) +
-                                  " in vertex_gradation_ratio_map; it must be finite and > 1",
-                                "vertex_gradation_ratio_map", i,
-                                {s.graph.position[i].begin(), s.graph.position[i].end()});
-    log_ratio[i] = std::log(gamma);
-  }
-  return log_ratio;
-}
-
-/// One flag per vertex from a vertex_is_frozen_map, or none.
-template <class Snapshot, class NamedParameters>
-std::vector<unsigned char> frozen_flags(const Snapshot& s, const NamedParameters& np)
-{
-  std::vector<unsigned char> frozen;
-  if constexpr(!CGAL::parameters::is_default_parameter<
-                 NamedParameters, Mesh_gradation::internal_np::vertex_is_frozen_t>::value) {
-    const auto frozen_map = CGAL::parameters::get_parameter(np, Mesh_gradation::internal_np::vertex_is_frozen);
-    frozen.resize(s.number_of_vertices());
-    for(std::size_t i = 0; i < frozen.size(); ++i)
-      frozen[i] = get(frozen_map, s.vertices[i]) ? 1 : 0;
-  }
-  return frozen;
-}
-
-} // namespace internal
 
 /*!
 \ingroup PkgMeshGradationRef

@@ -30,7 +30,12 @@ namespace internal_np {
 #define CGAL_MESH_GRADATION_PARAMETER_LIST(X)                                  \
   X(gradation_ratio_t, gradation_ratio, gradation_ratio)                 \
   X(vertex_gradation_ratio_t, vertex_gradation_ratio, vertex_gradation_ratio_map) \
-  X(vertex_is_frozen_t, vertex_is_frozen, vertex_is_frozen_map)
+  X(vertex_is_frozen_t, vertex_is_frozen, vertex_is_frozen_map)                \
+  X(metric_kernel_t, metric_kernel, metric_kernel)                             \
+  X(gradation_law_t, gradation_law, gradation_law)                             \
+  X(isotropy_tolerance_t, isotropy_tolerance, isotropy_tolerance)              \
+  X(never_coarser_t, never_coarser, never_coarser)                             \
+  X(maximum_edge_visits_t, maximum_edge_visits, maximum_edge_visits)
 
 #define CGAL_MESH_GRADATION_DECLARE_TAG(X, Y, Z) enum X { Y };
 CGAL_MESH_GRADATION_PARAMETER_LIST(CGAL_MESH_GRADATION_DECLARE_TAG)

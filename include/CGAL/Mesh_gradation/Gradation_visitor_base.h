@@ -1,0 +1,34 @@
+// Copyright (c) 2026 The Mesh_gradation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_MESH_GRADATION_GRADATION_VISITOR_BASE_H
+#define CGAL_MESH_GRADATION_GRADATION_VISITOR_BASE_H
+
+#include <CGAL/Mesh_gradation/Gradation_report.h>
+
+#include <cstddef>
+
+namespace CGAL {
+namespace Mesh_gradation {
+
+/// \ingroup PkgMeshGradationRef
+/// A visitor whose hooks do nothing: derive from it and define only the hooks
+/// you need (they are found statically, no virtual functions). Pass it with
+/// `CGAL::parameters::visitor(v)`, or `visitor(std::ref(v))` to keep its state.
+struct Gradation_visitor_base
+{
+  /// Before any work, with the size of the graph.
+  void on_started(std::size_t /*number_of_vertices*/, std::size_t /*number_of_edges*/) {}
+  /// During the traversal, after every `number_of_edges` edge visits and at the end.
+  void on_progress(std::size_t /*edge_visits*/, std::size_t /*queued_edges*/) {}
+  /// Once per modified vertex, when the result is written to the caller's map.
+  template <class VertexDescriptor, class Value>
+  void on_vertex_modified(const VertexDescriptor& /*v*/, const Value& /*before*/, const Value& /*after*/) {}
+  /// After the result is written.
+  void on_finished(const Gradation_report& /*report*/) {}
+};
+
+} // namespace Mesh_gradation
+} // namespace CGAL
+
+#endif // CGAL_MESH_GRADATION_GRADATION_VISITOR_BASE_H

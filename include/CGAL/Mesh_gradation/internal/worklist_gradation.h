@@ -1,0 +1,161 @@
+// Copyright (c) 2026 The Mesh_gradation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The traversal of the seed paper's figure 11, as corrected by the
+// specification (ALGORITHM.md section 4), for any per-edge law:
+//  - the queue starts with every edge sorted by (smaller, larger) vertex number,
+//  - first in, first out; each edge at most once in the queue (an O(1) tag),
+//  - an edge is untagged *before* it is processed, so that an edge whose
+//    processing changes one of its own ends is queued again like the others,
+//  - when a vertex changes, its edges are queued in the order of their other
+//    end's number; the edge's smaller end first,
+//  - each vertex's decomposition is cached and recomputed only when it changes,
+//  - a cap on edge visits stops a run that would not end.
+// Since the order is fixed by vertex numbers only, the same input gives the
+// same output bit for bit, whatever the memory layout of the mesh.
+
+#ifndef CGAL_MESH_GRADATION_INTERNAL_WORKLIST_GRADATION_H
+#define CGAL_MESH_GRADATION_INTERNAL_WORKLIST_GRADATION_H
+
+#include <CGAL/Mesh_gradation/Edge_law_interface.h>
+#include <CGAL/Mesh_gradation/internal/Edge_graph.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_gradation {
+namespace internal {
+
+/// Edges by number, in canonical order, and the edge of each arc.
+struct Edge_table
+{
+  std::vector<std::uint32_t> first, second; // first < second
+  std::vector<std::size_t> arc;             // the arc first -> second
+  std::vector<std::uint32_t> arc_edge;      // edge of every arc of the Edge_graph
+  std::size_t size() const { return first.size(); }
+};
+
+template <int Dimension>
+Edge_table make_edge_table(const Edge_graph<Dimension>& g)
+{
+  Edge_table t;
+  const std::size_t n = g.number_of_vertices();
+  t.arc_edge.assign(g.number_of_arcs(), 0);
+  t.first.reserve(g.number_of_edges());
+  t.second.reserve(g.number_of_edges());
+  t.arc.reserve(g.number_of_edges());
+  for(std::size_t u = 0; u < n; ++u)
+    for(std::size_t a = g.row_begin[u]; a < g.row_begin[u + 1]; ++a)
+      if(g.arc_target[a] > u) {
+        t.arc_edge[a] = std::uint32_t(t.first.size());
+        t.first.push_back(std::uint32_t(u));
+        t.second.push_back(g.arc_target[a]);
+        t.arc.push_back(a);
+      }
+  // The reverse arcs: find u in the (sorted) row of v.
+  for(std::size_t u = 0; u < n; ++u)
+    for(std::size_t a = g.row_begin[u]; a < g.row_begin[u + 1]; ++a) {
+      const std::uint32_t v = g.arc_target[a];
+      if(v < u) {
+        const auto row_first = g.arc_target.begin() + std::ptrdiff_t(g.row_begin[v]);
+        const auto row_last = g.arc_target.begin() + std::ptrdiff_t(g.row_begin[v + 1]);
+        const auto it = std::lower_bound(row_first, row_last, std::uint32_t(u));
+        t.arc_edge[a] = t.arc_edge[std::size_t(it - g.arc_target.begin())];
+      }
+    }
+  return t;
+}
+
+struct Worklist_result
+{
+  bool converged = true;
+  std::size_t edge_visits = 0;
+};
+
+/// Grades `values` in place with `law`. `rate(u, v)` gives ln(gamma0) of an
+/// edge; `frozen` is empty or one flag per vertex; `on_progress(visits, queued)`
+/// is called after every `edges` visits.
+template <class Law, int Dimension, class GrowthRate, class Progress>
+Worklist_result run_worklist(const Edge_graph<Dimension>& g, const Edge_table& edges, const Law& law,
+                             const Gradation_settings& settings, const GrowthRate& rate,
+                             const std::vector<unsigned char>& frozen,
+                             std::vector<typename Law::Metric>& values, std::size_t maximum_visits,
+                             Progress&& on_progress)
+{
+  typedef typename Law::Metric Metric;
+  typedef typename Law::Vertex_cache Cache;
+  typedef typename Law::Vector Vector;
+  const std::size_t n = g.number_of_vertices(), m = edges.size();
+  Worklist_result result;
+  if(m == 0)
+    return result;
+
+  std::vector<Cache> cache;
+  cache.reserve(n);
+  for(std::size_t i = 0; i < n; ++i)
+    cache.push_back(law.make_cache(values[i], settings));
+
+  // A ring buffer holds each edge at most once: capacity m suffices.
+  std::vector<std::uint32_t> queue(m);
+  std::vector<unsigned char> queued(m, 1);
+  for(std::size_t e = 0; e < m; ++e)
+    queue[e] = std::uint32_t(e);
+  std::size_t head = 0, count = m;
+
+  const auto enqueue_edges_of = [&](std::uint32_t w) {
+    for(std::size_t a = g.row_begin[w]; a < g.row_begin[w + 1]; ++a) {
+      const std::uint32_t e = edges.arc_edge[a];
+      if(!queued[e]) {
+        queued[e] = 1;
+        queue[(head + count) % m] = e;
+        ++count;
+      }
+    }
+  };
+
+  Metric new_p = values[0], new_q = values[0];
+  while(count > 0) {
+    if(result.edge_visits >= maximum_visits) {
+      result.converged = false;
+      break;
+    }
+    const std::uint32_t e = queue[head];
+    head = (head + 1) % m;
+    --count;
+    queued[e] = 0; // before processing: the edge may need another visit
+    ++result.edge_visits;
+
+    const std::uint32_t p = edges.first[e], q = edges.second[e];
+    Edge_view<typename Law::FT, Vector> view{g.arc_length[edges.arc[e]], rate(p, q), Vector()};
+    for(int i = 0; i < Dimension; ++i)
+      view.vector[i] = g.position[q][std::size_t(i)] - g.position[p][std::size_t(i)];
+    const bool p_frozen = !frozen.empty() && frozen[p];
+    const bool q_frozen = !frozen.empty() && frozen[q];
+    const Vertex_view<Metric, Cache> vp{values[p], cache[p], p, p_frozen};
+    const Vertex_view<Metric, Cache> vq{values[q], cache[q], q, q_frozen};
+    const unsigned changed = law(view, vp, vq, new_p, new_q, settings);
+    if(changed & first_end_changed) {
+      values[p] = new_p;
+      cache[p] = law.make_cache(values[p], settings);
+      enqueue_edges_of(p);
+    }
+    if(changed & second_end_changed) {
+      values[q] = new_q;
+      cache[q] = law.make_cache(values[q], settings);
+      enqueue_edges_of(q);
+    }
+    if(result.edge_visits % m == 0)
+      on_progress(result.edge_visits, count);
+  }
+  on_progress(result.edge_visits, count);
+  return result;
+}
+
+} // namespace internal
+} // namespace Mesh_gradation
+} // namespace CGAL
+
+#endif // CGAL_MESH_GRADATION_INTERNAL_WORKLIST_GRADATION_H
