@@ -1,0 +1,599 @@
+// Copyright (c) 2026 The Mesh_gradation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// grade_metric_field with the seed law: the 2D situations of figures 6 and 7,
+// the oracles of the specification (section 6) on Delaunay triangulations in
+// 2D and 3D and on a Surface_mesh, the seed's example 1 against its closed
+// forms, determinism, the literal mode's visit cap, frozen vertices, visitors,
+// and bad input.
+
+#include "cube_mesh.h"
+#include "test_harness.h"
+
+#include <CGAL/Mesh_gradation.h>
+
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/graph_traits_Delaunay_triangulation_2.h>
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/property_map/property_map.hpp>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace MG = CGAL::Mesh_gradation;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_2 Point_2;
+typedef K::Point_3 Point_3;
+typedef boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS> Graph;
+typedef MG::Eigen_metric_kernel<double, 2> K2;
+typedef MG::Eigen_metric_kernel<double, 3> K3;
+
+namespace {
+
+const double pi = 3.14159265358979323846;
+
+Eigen::Matrix2d rotation_2(double degrees)
+{
+  const double t = degrees * pi / 180;
+  Eigen::Matrix2d R;
+  R << std::cos(t), -std::sin(t), std::sin(t), std::cos(t);
+  return R;
+}
+
+Eigen::Matrix3d random_rotation(std::mt19937& rng)
+{
+  std::normal_distribution<double> g;
+  return Eigen::Quaterniond(g(rng), g(rng), g(rng), g(rng)).normalized().toRotationMatrix();
+}
+
+template <int D>
+Eigen::Matrix<double, D, D> metric_from(const Eigen::Matrix<double, D, D>& R, const Eigen::Matrix<double, D, 1>& h)
+{
+  Eigen::Matrix<double, D, D> M = R * h.cwiseProduct(h).cwiseInverse().asDiagonal() * R.transpose();
+  return (M + M.transpose()) / 2;
+}
+
+// A graph of our own numbering (vecS adjacency_list) copied from any edge list.
+struct Indexed_graph
+{
+  Graph g;
+  template <class Pairs>
+  Indexed_graph(std::size_t n, const Pairs& edges) : g(n)
+  {
+    for(const auto& e : edges)
+      boost::add_edge(e.first, e.second, g);
+  }
+};
+
+template <class Metric>
+auto vector_map(std::vector<Metric>& v, const Graph& g)
+{
+  return boost::make_iterator_property_map(v.begin(), get(boost::vertex_index, g));
+}
+
+template <class Point>
+auto point_map(const std::vector<Point>& v, const Graph& g)
+{
+  return boost::make_iterator_property_map(v.begin(), get(boost::vertex_index, g));
+}
+
+// Never coarser: along every direction v, v^T M_out v >= v^T M_in v, relative.
+template <class Metric>
+double worst_coarsening(const Metric& in, const Metric& out)
+{
+  Eigen::SelfAdjointEigenSolver<Metric> s(in);
+  const Metric root_inv = s.eigenvectors() * s.eigenvalues().cwiseSqrt().cwiseInverse().asDiagonal() *
+                          s.eigenvectors().transpose();
+  const Metric S = root_inv * (out - in) * root_inv;
+  return Eigen::SelfAdjointEigenSolver<Metric>((S + S.transpose()) / 2, Eigen::EigenvaluesOnly).eigenvalues()[0];
+}
+
+struct Delaunay_3_case
+{
+  std::vector<Point_3> points;
+  std::vector<std::pair<std::size_t, std::size_t> > edges;
+};
+
+Delaunay_3_case random_delaunay_3(int n, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  Delaunay_3_case c;
+  std::vector<Point_3> pts;
+  for(int i = 0; i < n; ++i)
+    pts.emplace_back(u(rng), u(rng), u(rng));
+  CGAL::Delaunay_triangulation_3<K> dt(pts.begin(), pts.end());
+  std::map<CGAL::Delaunay_triangulation_3<K>::Vertex_handle, std::size_t> number;
+  for(auto v : dt.finite_vertex_handles()) {
+    number[v] = c.points.size();
+    c.points.push_back(v->point());
+  }
+  for(const auto& e : dt.finite_edges())
+    c.edges.emplace_back(number[e.first->vertex(e.second)], number[e.first->vertex(e.third)]);
+  return c;
+}
+
+// Random axis-aligned sizes: mostly coarse, a few small sources.
+Eigen::Vector3d random_sizes(std::mt19937& rng)
+{
+  std::uniform_real_distribution<double> u(0, 1);
+  Eigen::Vector3d h;
+  for(int i = 0; i < 3; ++i)
+    h[i] = u(rng) < 0.08 ? 0.003 + 0.01 * u(rng) : 0.1 + 0.4 * u(rng);
+  return h;
+}
+
+} // namespace
+
+// ---------------------------------------------------------------- figures 6 and 7
+
+TEST_CASE("figure 6, one visit: P keeps its frame, Q turns by 2.93 degrees (worked values)")
+{
+  // P at (0, 0): sizes 1.0 along x, 0.1 along y (aspect ratio 10).
+  // Q at (1, 0): sizes 0.88, 0.8 (aspect ratio 1.1), turned by 30 degrees. L ln(gamma0) = 0.1.
+  // P leads; alpha = 0.1 * 10 / (9 * 1.1) = 0.10101; Q's directions turn to
+  // atan(alpha sin 30 / (1 - alpha + alpha cos 30)) = 2.931 degrees. Along them
+  // Q's sizes are h(t) = (cos^2 t / 0.88^2 + sin^2 t / 0.8^2)^-1/2 with t the
+  // angle to Q's own first direction: t = 27.069 deg gives 0.86147, t = 62.931 deg gives 0.81478.
+  // Along x: P's 1.0 > 0.86147 + 0.1, so P's x size becomes 0.96147.
+  // Along y: Q's 0.81478 > 0.1 + 0.1, so Q's size there becomes 0.2.
+  const K2 k;
+  const MG::Seed_gradation_law<K2> law(k);
+  const Eigen::Matrix2d P = metric_from<2>(Eigen::Matrix2d::Identity(), Eigen::Vector2d(1.0, 0.1));
+  const Eigen::Matrix2d Q = metric_from<2>(rotation_2(30), Eigen::Vector2d(0.88, 0.8));
+  MG::Gradation_settings literal;
+  literal.never_coarser = false;
+  const auto cp = law.make_cache(P, literal), cq = law.make_cache(Q, literal);
+  MG::Edge_view<double, Eigen::Vector2d> edge{1.0, 0.1, Eigen::Vector2d(1, 0)};
+  MG::Vertex_view<Eigen::Matrix2d, K2::Spectral_form> vp{P, cp, 0, false}, vq{Q, cq, 1, false};
+  Eigen::Matrix2d new_p, new_q;
+  const unsigned changed = law(edge, vp, vq, new_p, new_q, literal);
+  CHECK(changed == (MG::first_end_changed | MG::second_end_changed));
+
+  const double alpha = 0.1 * 10 / (9 * 1.1);
+  const double turn = std::atan(alpha * 0.5 / (1 - alpha + alpha * std::sqrt(3.) / 2));
+  auto size_of_q = [](double t) {
+    return 1 / std::sqrt(std::cos(t) * std::cos(t) / (0.88 * 0.88) + std::sin(t) * std::sin(t) / 0.64);
+  };
+  const double hx = size_of_q(pi / 6 - turn);
+  CHECK(std::abs(hx - 0.86147) < 1e-5);
+  CHECK(std::abs(size_of_q(pi / 6 - turn + pi / 2) - 0.81478) < 1e-5);
+  const Eigen::Matrix2d expected_p = metric_from<2>(Eigen::Matrix2d::Identity(), Eigen::Vector2d(hx + 0.1, 0.1));
+  const Eigen::Matrix2d expected_q = metric_from<2>(rotation_2(turn * 180 / pi), Eigen::Vector2d(hx, 0.2));
+  CHECK((new_p - expected_p).norm() < 1e-12 * expected_p.norm());
+  CHECK((new_q - expected_q).norm() < 1e-12 * expected_q.norm());
+
+  // Default mode: Q's rebuilt tensor is intersected with its old one.
+  MG::Gradation_settings fine;
+  law(edge, vp, vq, new_p, new_q, fine);
+  CHECK((new_q - k.intersect(expected_q, Q)).norm() < 1e-12 * expected_q.norm());
+  CHECK(worst_coarsening(Q, new_q) > -1e-12);
+}
+
+TEST_CASE("figure 6, graded: the default mode settles at 2.72 degrees, the literal mode aligns")
+{
+  Graph g(2);
+  boost::add_edge(0, 1, g);
+  const std::vector<Point_2> pts{Point_2(0, 0), Point_2(1, 0)};
+  const K2 k;
+  for(bool never_coarser : {true, false}) {
+    std::vector<Eigen::Matrix2d> M{metric_from<2>(Eigen::Matrix2d::Identity(), Eigen::Vector2d(1.0, 0.1)),
+                                   metric_from<2>(rotation_2(30), Eigen::Vector2d(0.88, 0.8))};
+    const auto input = M;
+    const auto r = MG::grade_metric_field(g, vector_map(M, g), MG::parameters::vertex_point_map(point_map(pts, g))
+                                                                 .gradation_ratio(std::exp(0.1))
+                                                                 .never_coarser(never_coarser));
+    CHECK(r.converged);
+    const auto q = k.decompose(M[1]);
+    const double degrees = std::atan(std::abs(q.frame(1, 0) / q.frame(0, 0))) * 180 / pi;
+    if(never_coarser) {
+      CHECK(std::abs(degrees - 2.72) < 0.005);
+      CHECK(worst_coarsening(input[1], M[1]) > -1e-12);
+      CHECK(r.edge_visits == 4);
+    } else {
+      CHECK(degrees < 1e-3);
+      CHECK_CLOSE(q.sizes[1], 0.2, 1e-12); // the y size: P's 0.1 + L ln(gamma0)
+    }
+    // P never turns and keeps its small size.
+    const auto p = k.decompose(M[0]);
+    CHECK(std::abs(p.frame(1, 0)) < 1e-14);
+    CHECK_CLOSE(p.sizes[1], 0.1, 1e-14);
+  }
+}
+
+TEST_CASE("figure 7: equal aspect ratios, perpendicular: directions kept, larger sizes reduced")
+{
+  // P: 1.0 along x, 0.1 along y; Q: 0.1 along x, 1.0 along y; L ln(gamma0) = 0.1.
+  // alpha = 1, nothing turns; P's x size becomes 0.1 + 0.1, Q's y size too.
+  Graph g(2);
+  boost::add_edge(0, 1, g);
+  const std::vector<Point_2> pts{Point_2(0, 0), Point_2(1, 0)};
+  std::vector<Eigen::Matrix2d> M{metric_from<2>(Eigen::Matrix2d::Identity(), Eigen::Vector2d(1.0, 0.1)),
+                                 metric_from<2>(Eigen::Matrix2d::Identity(), Eigen::Vector2d(0.1, 1.0))};
+  const auto r = MG::grade_metric_field(g, vector_map(M, g),
+    MG::parameters::vertex_point_map(point_map(pts, g)).gradation_ratio(std::exp(0.1)));
+  CHECK(r.converged && r.modified_vertices == 2);
+  CHECK((M[0] - metric_from<2>(Eigen::Matrix2d::Identity(), Eigen::Vector2d(0.2, 0.1))).norm() < 1e-12 * M[0].norm());
+  CHECK((M[1] - metric_from<2>(Eigen::Matrix2d::Identity(), Eigen::Vector2d(0.1, 0.2))).norm() < 1e-12 * M[1].norm());
+}
+
+// ---------------------------------------------------------------- oracles of section 6
+
+TEST_CASE("axis-aligned fields equal three scalar gradations: Delaunay 3D, Surface_mesh")
+{
+  std::mt19937 rng(8);
+  const auto dt = random_delaunay_3(600, 1);
+  Indexed_graph ig(dt.points.size(), dt.edges);
+  std::vector<Eigen::Vector3d> h0;
+  for(std::size_t i = 0; i < dt.points.size(); ++i)
+    h0.push_back(random_sizes(rng));
+  for(double gamma0 : {1.3, 2.0}) {
+    std::vector<Eigen::Matrix3d> M;
+    for(const auto& h : h0)
+      M.push_back(diagonal_metric(h));
+    const auto r = MG::grade_metric_field(ig.g, vector_map(M, ig.g),
+      MG::parameters::vertex_point_map(point_map(dt.points, ig.g)).gradation_ratio(gamma0));
+    CHECK(r.converged && r.modified_vertices > 100);
+    for(int axis = 0; axis < 3; ++axis) {
+      std::vector<double> h(h0.size());
+      for(std::size_t i = 0; i < h.size(); ++i)
+        h[i] = h0[i][axis];
+      MG::grade_size_field(ig.g, vector_map(h, ig.g),
+                           MG::parameters::vertex_point_map(point_map(dt.points, ig.g)).gradation_ratio(gamma0));
+      std::size_t bad = 0;
+      for(std::size_t i = 0; i < h.size(); ++i) {
+        const double graded = 1 / std::sqrt(M[i](axis, axis));
+        bad += std::abs(graded - h[i]) > 2e-6 * h[i] || std::abs(M[i](axis, (axis + 1) % 3)) > 1e-9 * M[i].norm();
+      }
+      CHECK(bad == 0);
+    }
+  }
+  // The same on a surface in R^3 (3x3 tensors on a Surface_mesh).
+  CGAL::Surface_mesh<Point_3> sm;
+  CHECK(CGAL::IO::read_polygon_mesh(std::string(MESH_GRADATION_DATA_DIR) + "/sphere966.off", sm));
+  typedef CGAL::Surface_mesh<Point_3>::Vertex_index V;
+  auto metric = sm.add_property_map<V, Eigen::Matrix3d>("v:metric", Eigen::Matrix3d::Identity()).first;
+  auto hx = sm.add_property_map<V, double>("v:hx", 1.).first;
+  for(V v : vertices(sm)) {
+    const Eigen::Vector3d h = random_sizes(rng);
+    metric[v] = diagonal_metric(h);
+    hx[v] = h[0];
+  }
+  MG::grade_metric_field(sm, metric, MG::parameters::gradation_ratio(1.5));
+  MG::grade_size_field(sm, hx, MG::parameters::gradation_ratio(1.5));
+  std::size_t bad = 0;
+  for(V v : vertices(sm))
+    bad += std::abs(1 / std::sqrt(metric[v](0, 0)) - hx[v]) > 2e-6 * hx[v];
+  CHECK(bad == 0);
+}
+
+TEST_CASE("axis-aligned on a 2D Delaunay triangulation, with frozen vertices and per-vertex ratios")
+{
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Point_2> pts;
+  for(int i = 0; i < 800; ++i)
+    pts.emplace_back(u(rng), u(rng));
+  typedef CGAL::Delaunay_triangulation_2<K> Dt;
+  const Dt dt(pts.begin(), pts.end());
+  std::map<Dt::Vertex_handle, Eigen::Matrix2d> M;
+  std::map<Dt::Vertex_handle, double> hx, hy, ratio;
+  std::map<Dt::Vertex_handle, bool> frozen;
+  for(auto v : dt.finite_vertex_handles()) {
+    const Eigen::Vector3d h = random_sizes(rng);
+    M[v] = metric_from<2>(Eigen::Matrix2d::Identity(), Eigen::Vector2d(h[0], h[1]));
+    hx[v] = h[0];
+    hy[v] = h[1];
+    ratio[v] = 1.2 + u(rng);
+    frozen[v] = u(rng) < 0.05;
+  }
+  const auto before = M;
+  auto np = MG::parameters::vertex_gradation_ratio_map(boost::make_assoc_property_map(ratio))
+              .vertex_is_frozen_map(boost::make_assoc_property_map(frozen));
+  MG::grade_metric_field(dt, boost::make_assoc_property_map(M), np);
+  MG::grade_size_field(dt, boost::make_assoc_property_map(hx), np);
+  MG::grade_size_field(dt, boost::make_assoc_property_map(hy), np);
+  std::size_t bad = 0, frozen_changed = 0;
+  for(auto v : dt.finite_vertex_handles()) {
+    bad += std::abs(1 / std::sqrt(M[v](0, 0)) - hx[v]) > 2e-6 * hx[v];
+    bad += std::abs(1 / std::sqrt(M[v](1, 1)) - hy[v]) > 2e-6 * hy[v];
+    frozen_changed += frozen[v] && M[v] != before.at(v);
+  }
+  CHECK(bad == 0);
+  CHECK(frozen_changed == 0);
+}
+
+TEST_CASE("rotation equivariance, idempotence, never coarser on random ellipsoids (3D)")
+{
+  std::mt19937 rng(10);
+  std::uniform_real_distribution<double> u(0, 1);
+  const auto dt = random_delaunay_3(500, 2);
+  Indexed_graph ig(dt.points.size(), dt.edges);
+  std::vector<Eigen::Matrix3d> M0;
+  for(std::size_t i = 0; i < dt.points.size(); ++i) {
+    const double h = 0.02 + 0.2 * u(rng);
+    M0.push_back(metric_from<3>(random_rotation(rng), Eigen::Vector3d(h, h * (1 + 4 * u(rng)), h * (1 + 20 * u(rng)))));
+  }
+  const auto np = MG::parameters::vertex_point_map(point_map(dt.points, ig.g)).gradation_ratio(1.4);
+  std::vector<Eigen::Matrix3d> M = M0;
+  const auto r = MG::grade_metric_field(ig.g, vector_map(M, ig.g), np);
+  CHECK(r.converged);
+  CHECK(r.modified_vertices > 200);
+  CHECK(double(r.edge_visits) / double(r.number_of_edges) < 10);
+  // Never coarser.
+  double worst = 0;
+  for(std::size_t i = 0; i < M.size(); ++i)
+    worst = std::min(worst, worst_coarsening(M0[i], M[i]));
+  CHECK(worst > -1e-9);
+  // Idempotence: bit for bit.
+  std::vector<Eigen::Matrix3d> again = M;
+  const auto r2 = MG::grade_metric_field(ig.g, vector_map(again, ig.g), np);
+  CHECK(r2.modified_vertices == 0);
+  CHECK(again == M);
+  CHECK(r2.edge_visits == r2.number_of_edges);
+  // Rotation: grade(Q x, Q M Q^T) = Q grade(x, M) Q^T on the same graph.
+  const Eigen::Matrix3d Q = random_rotation(rng);
+  std::vector<Point_3> rotated_points;
+  std::vector<Eigen::Matrix3d> rotated;
+  for(std::size_t i = 0; i < M0.size(); ++i) {
+    const Eigen::Vector3d x = Q * Eigen::Vector3d(dt.points[i].x(), dt.points[i].y(), dt.points[i].z());
+    rotated_points.emplace_back(x[0], x[1], x[2]);
+    rotated.push_back(Q * M0[i] * Q.transpose());
+  }
+  MG::grade_metric_field(ig.g, vector_map(rotated, ig.g),
+                         MG::parameters::vertex_point_map(point_map(rotated_points, ig.g)).gradation_ratio(1.4));
+  std::size_t differ = 0;
+  for(std::size_t i = 0; i < M.size(); ++i)
+    differ += (rotated[i] - Q * M[i] * Q.transpose()).norm() > 1e-8 * M[i].norm();
+  CHECK(differ == 0);
+}
+
+TEST_CASE("a rotated axis-aligned field equals the rotated scalar gradations (direction logic)")
+{
+  std::mt19937 rng(12);
+  const auto dt = random_delaunay_3(500, 3);
+  Indexed_graph ig(dt.points.size(), dt.edges);
+  const Eigen::Matrix3d Q = random_rotation(rng);
+  std::vector<Eigen::Vector3d> h0;
+  std::vector<Eigen::Matrix3d> M;
+  std::vector<Point_3> rotated_points;
+  for(std::size_t i = 0; i < dt.points.size(); ++i) {
+    h0.push_back(random_sizes(rng));
+    M.push_back(metric_from<3>(Q, h0.back()));
+    const Eigen::Vector3d x = Q * Eigen::Vector3d(dt.points[i].x(), dt.points[i].y(), dt.points[i].z());
+    rotated_points.emplace_back(x[0], x[1], x[2]);
+  }
+  MG::grade_metric_field(ig.g, vector_map(M, ig.g),
+                         MG::parameters::vertex_point_map(point_map(rotated_points, ig.g)).gradation_ratio(1.5));
+  for(int axis = 0; axis < 3; ++axis) {
+    std::vector<double> h(h0.size());
+    for(std::size_t i = 0; i < h.size(); ++i)
+      h[i] = h0[i][axis];
+    MG::grade_size_field(ig.g, vector_map(h, ig.g),
+                         MG::parameters::vertex_point_map(point_map(dt.points, ig.g)).gradation_ratio(1.5));
+    const K3 k;
+    std::size_t bad = 0;
+    for(std::size_t i = 0; i < h.size(); ++i)
+      bad += std::abs(k.directional_size(M[i], Q.col(axis)) - h[i]) > 1e-5 * h[i];
+    CHECK(bad == 0);
+  }
+}
+
+// ---------------------------------------------------------------- seed example 1
+
+TEST_CASE("seed example 1 on the cube: hy stays 0.25, hx and hz follow their closed forms, complexity decreases")
+{
+  const Cube_mesh cube(40);
+  double previous = std::numeric_limits<double>::infinity(), first = 0, last = 0;
+  for(double gamma0 : {1.5, 1.75, 2.0, 3.0, 4.0, 8.0}) {
+    std::vector<Eigen::Matrix3d> M;
+    for(const auto& p : cube.points)
+      M.push_back(diagonal_metric(example_1_sizes(p)));
+    const auto r = MG::grade_metric_field(cube, boost::make_iterator_property_map(M.begin(), boost::identity_property_map()),
+                                          MG::parameters::gradation_ratio(gamma0));
+    CHECK(r.converged);
+    const double beta = std::log(gamma0);
+    std::size_t bad = 0;
+    double complexity = 0;
+    for(std::size_t v = 0; v < M.size(); ++v) {
+      const auto& p = cube.points[v];
+      // On this grid dist_G(v, S_x) = |x - 0.5| (the slab is the plane x = 0.5).
+      const double hx = std::min(0.25, 0.005 + beta * std::abs(p.x() - 0.5));
+      const double hz = std::min(0.25, 0.005 + beta * std::abs(p.z() - 0.5));
+      bad += std::abs(1 / std::sqrt(M[v](0, 0)) - hx) > 1e-9 * hx;
+      bad += std::abs(1 / std::sqrt(M[v](1, 1)) - 0.25) > 1e-12;
+      bad += std::abs(1 / std::sqrt(M[v](2, 2)) - hz) > 1e-9 * hz;
+      bad += std::abs(M[v](0, 1)) + std::abs(M[v](0, 2)) + std::abs(M[v](1, 2)) > 1e-9 * M[v].norm();
+      complexity += cube.vertex_volume(v) * std::sqrt(M[v].determinant());
+    }
+    CHECK(bad == 0);
+    CHECK(complexity < previous);
+    previous = complexity;
+    if(gamma0 == 1.5)
+      first = complexity;
+    last = complexity;
+  }
+  // The paper's tetrahedra: 79427 / 13952 = 5.69; the specification measured 3.9 to 5.5.
+  std::cout << "  C(1.5) / C(8) = " << first / last << "\n";
+  CHECK(first / last > 3.0 && first / last < 7.0);
+}
+
+// ---------------------------------------------------------------- determinism, termination
+
+TEST_CASE("same input, same output: edge order and memory layout do not matter")
+{
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Point_3> pts;
+  for(int i = 0; i < 700; ++i)
+    pts.emplace_back(u(rng), u(rng), u(rng));
+  typedef CGAL::Delaunay_triangulation_3<K> Dt;
+  Dt a, b;
+  for(const auto& p : pts)
+    a.insert(p);
+  // b: the same vertices in the same order, but its cells rebuilt by inserting
+  // and removing extra points, so finite_edges() lists edges in another order.
+  for(const auto& p : pts)
+    b.insert(p);
+  std::vector<Dt::Vertex_handle> extra;
+  for(int i = 0; i < 300; ++i)
+    extra.push_back(b.insert(Point_3(u(rng), u(rng), u(rng))));
+  for(auto v : extra)
+    b.remove(v);
+  std::vector<std::pair<Point_3, Point_3> > ea, eb;
+  for(const auto& e : a.finite_edges())
+    ea.emplace_back(e.first->vertex(e.second)->point(), e.first->vertex(e.third)->point());
+  for(const auto& e : b.finite_edges())
+    eb.emplace_back(e.first->vertex(e.second)->point(), e.first->vertex(e.third)->point());
+  CHECK(ea.size() == eb.size());
+  std::size_t same_position = 0;
+  for(std::size_t i = 0; i < std::min(ea.size(), eb.size()); ++i)
+    same_position += ea[i] == eb[i];
+  CHECK(same_position < ea.size() / 2); // the enumerations really differ
+
+  std::map<Point_3, Eigen::Matrix3d> field;
+  for(const auto& p : pts) {
+    const double h = 0.02 + 0.2 * u(rng);
+    field[p] = metric_from<3>(random_rotation(rng), Eigen::Vector3d(h, h * (1 + 3 * u(rng)), h * (1 + 10 * u(rng))));
+  }
+  std::map<Dt::Vertex_handle, Eigen::Matrix3d> ma, mb;
+  for(auto v : a.finite_vertex_handles())
+    ma[v] = field[v->point()];
+  for(auto v : b.finite_vertex_handles())
+    mb[v] = field[v->point()];
+  MG::grade_metric_field(a, boost::make_assoc_property_map(ma), MG::parameters::gradation_ratio(1.3));
+  MG::grade_metric_field(b, boost::make_assoc_property_map(mb), MG::parameters::gradation_ratio(1.3));
+  std::map<Point_3, Eigen::Matrix3d> result_a;
+  for(auto v : a.finite_vertex_handles())
+    result_a[v->point()] = ma[v];
+  std::size_t differ = 0, changed = 0;
+  for(auto v : b.finite_vertex_handles()) {
+    differ += result_a.at(v->point()) != mb[v];
+    changed += mb[v] != field[v->point()];
+  }
+  CHECK(differ == 0);
+  CHECK(changed > 100);
+}
+
+TEST_CASE("the literal mode may ratchet for thousands of visits: the cap stops it, converged == false")
+{
+  // Found by a random search: three vertices in a row, two edges; the literal
+  // law needs 9162 visits, the default mode 8.
+  Graph g(3);
+  boost::add_edge(0, 1, g);
+  boost::add_edge(1, 2, g);
+  const std::vector<Point_3> pts{Point_3(0, 0, 0), Point_3(1, 0, 0), Point_3(2, 0, 0)};
+  std::vector<Eigen::Matrix3d> M(3);
+  M[0] << 0.87498139735932079, 0.73630399046019224, -0.27307232967888873, 0.73630399046019224,
+    1.2772970693979684, -0.34476806873646981, -0.27307232967888873, -0.34476806873646976, 0.49517969368394266;
+  M[1] << 0.27294850070184684, 0.1927015962068655, 0.28636267884978689, 0.1927015962068655, 0.5556572880108076,
+    0.37636359933747254, 0.28636267884978689, 0.37636359933747254, 0.71944729661095741;
+  M[2] << 0.2025635137905511, 0.07256490757708238, 0.16324734871314861, 0.07256490757708238, 0.29760136216262711,
+    0.29738626745970909, 0.16324734871314858, 0.29738626745970909, 0.82724098627426146;
+  const double gamma0 = std::exp(0.53411836726220085);
+  const auto np = MG::parameters::vertex_point_map(point_map(pts, g)).gradation_ratio(gamma0);
+  {
+    auto m = M;
+    const auto r = MG::grade_metric_field(g, vector_map(m, g), np);
+    CHECK(r.converged && r.edge_visits == 8);
+  }
+  {
+    auto m = M;
+    const auto r = MG::grade_metric_field(g, vector_map(m, g), np.never_coarser(false).maximum_edge_visits(1000));
+    CHECK(!r.converged);
+    CHECK(r.edge_visits == 1000);
+    CHECK(r.modified_vertices > 0); // the partial result is written
+  }
+  {
+    auto m = M;
+    const auto r = MG::grade_metric_field(g, vector_map(m, g), np.never_coarser(false));
+    CHECK(r.converged && r.edge_visits == 9162);
+  }
+}
+
+// ---------------------------------------------------------------- visitor, bad input
+
+namespace {
+struct Counting_visitor : MG::Gradation_visitor_base
+{
+  std::size_t* started;
+  std::size_t* modified;
+  std::size_t* progress;
+  void on_started(std::size_t n, std::size_t) { *started = n; }
+  void on_progress(std::size_t, std::size_t) { ++*progress; }
+  void on_vertex_modified(std::size_t, const Eigen::Matrix3d& before, const Eigen::Matrix3d& after)
+  {
+    if(before != after)
+      ++*modified;
+  }
+};
+} // namespace
+
+TEST_CASE("the visitor sees every modified vertex and the progress")
+{
+  const Cube_mesh cube(6);
+  std::vector<Eigen::Matrix3d> M;
+  for(const auto& p : cube.points)
+    M.push_back(diagonal_metric(example_1_sizes(p)));
+  std::size_t started = 0, modified = 0, progress = 0;
+  const Counting_visitor visitor{{}, &started, &modified, &progress};
+  const auto r = MG::grade_metric_field(cube, boost::make_iterator_property_map(M.begin(), boost::identity_property_map()),
+                                        MG::parameters::gradation_ratio(1.5).visitor(visitor));
+  CHECK(started == cube.points.size());
+  CHECK(modified == r.modified_vertices && modified > 0);
+  CHECK(progress >= 1);
+}
+
+TEST_CASE("bad tensors and parameters: named, and the caller's map unchanged")
+{
+  const Cube_mesh cube(2);
+  std::vector<Eigen::Matrix3d> good;
+  for(const auto& p : cube.points)
+    good.push_back(diagonal_metric(example_1_sizes(p) * (p.x() + 1)));
+  Eigen::Matrix3d non_symmetric = Eigen::Matrix3d::Identity();
+  non_symmetric(0, 2) = 0.5;
+  Eigen::Matrix3d negative = Eigen::Vector3d(1, -2, 3).asDiagonal();
+  Eigen::Matrix3d singular = Eigen::Vector3d(1, 0, 3).asDiagonal();
+  Eigen::Matrix3d with_nan = Eigen::Matrix3d::Identity();
+  with_nan(1, 1) = std::numeric_limits<double>::quiet_NaN();
+  Eigen::Matrix3d with_inf = Eigen::Matrix3d::Identity();
+  with_inf(2, 2) = std::numeric_limits<double>::infinity();
+  for(const Eigen::Matrix3d& bad : {non_symmetric, negative, singular, with_nan, with_inf}) {
+    std::vector<Eigen::Matrix3d> M = good;
+    M[13] = bad;
+    const auto before = M;
+    bool thrown = false;
+    try {
+      MG::grade_metric_field(cube, boost::make_iterator_property_map(M.begin(), boost::identity_property_map()),
+                             MG::parameters::gradation_ratio(1.5));
+    } catch(const MG::Invalid_input_error& e) {
+      thrown = true;
+      CHECK(e.parameter() == "metrics");
+      CHECK(e.vertex_index() == 13);
+      CHECK(e.position().size() == 3 && e.position()[0] == 0.5);
+      CHECK(std::string(e.what()).find("vertex 13") != std::string::npos);
+    }
+    CHECK(thrown);
+    for(std::size_t i = 0; i < M.size(); ++i)
+      CHECK(M[i].cwiseEqual(before[i]).count() + M[i].array().isNaN().count() == 9);
+  }
+  // Parameters: the isotropy tolerance's range, the ratio.
+  std::vector<Eigen::Matrix3d> M = good;
+  auto map = boost::make_iterator_property_map(M.begin(), boost::identity_property_map());
+  CHECK_THROWS(MG::grade_metric_field(cube, map, MG::parameters::isotropy_tolerance(1e-3)), MG::Invalid_input_error);
+  CHECK_THROWS(MG::grade_metric_field(cube, map, MG::parameters::isotropy_tolerance(0.)), MG::Invalid_input_error);
+  CHECK_THROWS(MG::grade_metric_field(cube, map, MG::parameters::gradation_ratio(1.)), MG::Invalid_input_error);
+  CHECK(M == good);
+}
+
+TEST_MAIN()
