@@ -9,3 +9,4 @@ endfunction()
 
 mesh_gradation_example(grade_size_field_2 1.5 20000)
 mesh_gradation_example(user_mesh_type)
+mesh_gradation_example(seed_example_1 20)

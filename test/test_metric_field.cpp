@@ -7,7 +7,7 @@
 // forms, determinism, the literal mode's visit cap, frozen vertices, visitors,
 // and bad input.
 
-#include "cube_mesh.h"
+#include "structured_cube_mesh.h"
 #include "test_harness.h"
 
 #include <CGAL/Mesh_gradation.h>
@@ -387,45 +387,6 @@ TEST_CASE("a rotated axis-aligned field equals the rotated scalar gradations (di
       bad += std::abs(k.directional_size(M[i], Q.col(axis)) - h[i]) > 1e-5 * h[i];
     CHECK(bad == 0);
   }
-}
-
-// ---------------------------------------------------------------- seed example 1
-
-TEST_CASE("seed example 1 on the cube: hy stays 0.25, hx and hz follow their closed forms, complexity decreases")
-{
-  const Cube_mesh cube(40);
-  double previous = std::numeric_limits<double>::infinity(), first = 0, last = 0;
-  for(double gamma0 : {1.5, 1.75, 2.0, 3.0, 4.0, 8.0}) {
-    std::vector<Eigen::Matrix3d> M;
-    for(const auto& p : cube.points)
-      M.push_back(diagonal_metric(example_1_sizes(p)));
-    const auto r = MG::grade_metric_field(cube, boost::make_iterator_property_map(M.begin(), boost::identity_property_map()),
-                                          MG::parameters::gradation_ratio(gamma0));
-    CHECK(r.converged);
-    const double beta = std::log(gamma0);
-    std::size_t bad = 0;
-    double complexity = 0;
-    for(std::size_t v = 0; v < M.size(); ++v) {
-      const auto& p = cube.points[v];
-      // On this grid dist_G(v, S_x) = |x - 0.5| (the slab is the plane x = 0.5).
-      const double hx = std::min(0.25, 0.005 + beta * std::abs(p.x() - 0.5));
-      const double hz = std::min(0.25, 0.005 + beta * std::abs(p.z() - 0.5));
-      bad += std::abs(1 / std::sqrt(M[v](0, 0)) - hx) > 1e-9 * hx;
-      bad += std::abs(1 / std::sqrt(M[v](1, 1)) - 0.25) > 1e-12;
-      bad += std::abs(1 / std::sqrt(M[v](2, 2)) - hz) > 1e-9 * hz;
-      bad += std::abs(M[v](0, 1)) + std::abs(M[v](0, 2)) + std::abs(M[v](1, 2)) > 1e-9 * M[v].norm();
-      complexity += cube.vertex_volume(v) * std::sqrt(M[v].determinant());
-    }
-    CHECK(bad == 0);
-    CHECK(complexity < previous);
-    previous = complexity;
-    if(gamma0 == 1.5)
-      first = complexity;
-    last = complexity;
-  }
-  // The paper's tetrahedra: 79427 / 13952 = 5.69; the specification measured 3.9 to 5.5.
-  std::cout << "  C(1.5) / C(8) = " << first / last << "\n";
-  CHECK(first / last > 3.0 && first / last < 7.0);
 }
 
 // ---------------------------------------------------------------- determinism, termination

@@ -6,8 +6,8 @@
 // (Freudenthal: the edges join a vertex to its 7 neighbours in the positive
 // octant), and the seed's example-1 fields.
 
-#ifndef MESH_GRADATION_TEST_CUBE_MESH_H
-#define MESH_GRADATION_TEST_CUBE_MESH_H
+#ifndef MESH_GRADATION_EXAMPLES_STRUCTURED_CUBE_MESH_H
+#define MESH_GRADATION_EXAMPLES_STRUCTURED_CUBE_MESH_H
 
 #include <CGAL/Mesh_gradation/Gradation_graph_traits.h>
 
@@ -98,4 +98,4 @@ inline Eigen::Matrix3d diagonal_metric(const Eigen::Vector3d& h)
   return Eigen::Vector3d(1 / (h[0] * h[0]), 1 / (h[1] * h[1]), 1 / (h[2] * h[2])).asDiagonal();
 }
 
-#endif // MESH_GRADATION_TEST_CUBE_MESH_H
+#endif // MESH_GRADATION_EXAMPLES_STRUCTURED_CUBE_MESH_H

@@ -1,0 +1,174 @@
+// Copyright (c) 2026 The Mesh_gradation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The seed paper's examples with the seed law. Example 1 (eq. 13-16) on a
+// structured cube against its closed forms; example 2 (eq. 17), the quarter of
+// two intersecting pipes meshed by CGAL Mesh_3: boundary-layer sizes
+// propagate inward deeper as gamma0 -> 1, tangential sizes are kept.
+
+#include "structured_cube_mesh.h"
+#include "test_harness.h"
+
+#include <CGAL/Mesh_gradation.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Labeled_mesh_domain_3.h>
+#include <CGAL/Mesh_complex_3_in_triangulation_3.h>
+#include <CGAL/Mesh_criteria_3.h>
+#include <CGAL/Mesh_triangulation_3.h>
+#include <CGAL/make_mesh_3.h>
+
+#include <boost/property_map/property_map.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <vector>
+
+namespace MG = CGAL::Mesh_gradation;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point_3;
+
+
+TEST_CASE("seed example 1 on the cube: hy stays 0.25, hx and hz follow their closed forms, complexity decreases")
+{
+  const Cube_mesh cube(40);
+  double previous = std::numeric_limits<double>::infinity(), first = 0, last = 0;
+  for(double gamma0 : {1.5, 1.75, 2.0, 3.0, 4.0, 8.0}) {
+    std::vector<Eigen::Matrix3d> M;
+    for(const auto& p : cube.points)
+      M.push_back(diagonal_metric(example_1_sizes(p)));
+    const auto r = MG::grade_metric_field(cube, boost::make_iterator_property_map(M.begin(), boost::identity_property_map()),
+                                          MG::parameters::gradation_ratio(gamma0));
+    CHECK(r.converged);
+    const double beta = std::log(gamma0);
+    std::size_t bad = 0;
+    double complexity = 0;
+    for(std::size_t v = 0; v < M.size(); ++v) {
+      const auto& p = cube.points[v];
+      // On this grid dist_G(v, S_x) = |x - 0.5| (the slab is the plane x = 0.5).
+      const double hx = std::min(0.25, 0.005 + beta * std::abs(p.x() - 0.5));
+      const double hz = std::min(0.25, 0.005 + beta * std::abs(p.z() - 0.5));
+      bad += std::abs(1 / std::sqrt(M[v](0, 0)) - hx) > 1e-9 * hx;
+      bad += std::abs(1 / std::sqrt(M[v](1, 1)) - 0.25) > 1e-12;
+      bad += std::abs(1 / std::sqrt(M[v](2, 2)) - hz) > 1e-9 * hz;
+      bad += std::abs(M[v](0, 1)) + std::abs(M[v](0, 2)) + std::abs(M[v](1, 2)) > 1e-9 * M[v].norm();
+      complexity += cube.vertex_volume(v) * std::sqrt(M[v].determinant());
+    }
+    CHECK(bad == 0);
+    CHECK(complexity < previous);
+    previous = complexity;
+    if(gamma0 == 1.5)
+      first = complexity;
+    last = complexity;
+  }
+  // The paper's tetrahedra: 79427 / 13952 = 5.69; the specification measured 3.9 to 5.5.
+  std::cout << "  C(1.5) / C(8) = " << first / last << "\n";
+  CHECK(first / last > 3.0 && first / last < 7.0);
+}
+
+// ---------------------------------------------------------------- seed example 2
+
+namespace {
+
+// Pipe A along x (0 <= x <= 300), pipe B along y (0 <= y <= 400), radius 50,
+// both cut by z >= 0: the quarter of two intersecting pipes, in millimetres.
+const double radius = 50;
+
+double pipes(const Point_3& p)
+{
+  const double a = std::max({p.y() * p.y() + p.z() * p.z() - radius * radius, -p.x(), p.x() - 300});
+  const double b = std::max({p.x() * p.x() + p.z() * p.z() - radius * radius, -p.y(), p.y() - 400});
+  return std::max(std::min(a, b), -p.z());
+}
+
+// Eq. 17: on a cylindrical wall, 1 mm along the normal, 25 mm tangentially and
+// axially; 25 mm isotropic elsewhere.
+Eigen::Matrix3d pipe_metric(const Point_3& p)
+{
+  const double ra = std::hypot(p.y(), p.z()), rb = std::hypot(p.x(), p.z());
+  const bool on_a = p.x() >= 0 && p.x() <= 300 && std::abs(ra - radius) < 0.5;
+  const bool on_b = p.y() >= 0 && p.y() <= 400 && std::abs(rb - radius) < 0.5;
+  if(!on_a && !on_b)
+    return Eigen::Matrix3d::Identity() / (25. * 25.);
+  const bool use_a = on_a && (!on_b || std::abs(ra - radius) <= std::abs(rb - radius));
+  const Eigen::Vector3d normal = use_a ? Eigen::Vector3d(0, p.y(), p.z()).normalized()
+                                       : Eigen::Vector3d(p.x(), 0, p.z()).normalized();
+  return normal * normal.transpose() + (Eigen::Matrix3d::Identity() - normal * normal.transpose()) / (25. * 25.);
+}
+
+} // namespace
+
+TEST_CASE("seed example 2, the pipes: the boundary layer deepens as gamma0 -> 1, tangential sizes kept")
+{
+  typedef CGAL::Labeled_mesh_domain_3<K> Mesh_domain;
+  typedef CGAL::Mesh_triangulation_3<Mesh_domain>::type Tr;
+  typedef CGAL::Mesh_complex_3_in_triangulation_3<Tr> C3t3;
+  typedef CGAL::Mesh_criteria_3<Tr> Mesh_criteria;
+  namespace P = CGAL::parameters;
+  const Mesh_domain domain = Mesh_domain::create_implicit_mesh_domain(
+    pipes, K::Sphere_3(Point_3(150, 200, 25), 330. * 330.), P::relative_error_bound = 1e-7);
+  const Mesh_criteria criteria(P::facet_angle = 25, P::facet_size = 10, P::facet_distance = 1,
+                               P::cell_radius_edge_ratio = 3, P::cell_size = 10);
+  CGAL::get_default_random() = CGAL::Random(0);
+  const C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, P::no_perturb(), P::no_exude());
+  const Tr& tr = c3t3.triangulation();
+  CHECK(tr.number_of_vertices() > 2000);
+  std::cout << "  background mesh: " << tr.number_of_vertices() << " vertices (Mesh_3)\n";
+
+  double previous_depth = std::numeric_limits<double>::infinity();
+  const MG::Eigen_metric_kernel<double, 3> k;
+  for(double gamma0 : {1.25, 1.6, 2.0, 3.0}) {
+    std::map<Tr::Vertex_handle, Eigen::Matrix3d> metric;
+    std::size_t on_wall = 0;
+    for(auto v : tr.finite_vertex_handles()) {
+      metric[v] = pipe_metric(v->point().point());
+      on_wall += metric[v](0, 0) + metric[v](1, 1) + metric[v](2, 2) > 0.5;
+    }
+    CHECK(on_wall > 300);
+    const auto r = MG::grade_metric_field(c3t3, boost::make_assoc_property_map(metric),
+                                          MG::parameters::gradation_ratio(gamma0));
+    CHECK(r.converged);
+    // In pipe A, away from the junction and the end: depth = distance to the
+    // wall, normal size = size along the radial direction.
+    double depth = 0, smallest_tangential = std::numeric_limits<double>::infinity();
+    for(auto v : tr.finite_vertex_handles()) {
+      const Point_3 p = v->point().point();
+      if(p.x() < 120 || p.x() > 270)
+        continue;
+      const double ra = std::hypot(p.y(), p.z());
+      if(ra < 1)
+        continue;
+      const Eigen::Vector3d normal = Eigen::Vector3d(0, p.y(), p.z()) / ra;
+      if(k.directional_size(metric[v], normal) < 25 * (1 - 1e-6))
+        depth = std::max(depth, radius - ra);
+      if(std::abs(ra - radius) < 0.5) {
+        const Eigen::Vector3d tangent(0, -normal[2], normal[1]);
+        const double t = std::min(k.directional_size(metric[v], tangent),
+                                  k.directional_size(metric[v], Eigen::Vector3d::UnitX()));
+        smallest_tangential = std::min(smallest_tangential, t);
+      }
+    }
+    std::cout << "  gamma0 " << gamma0 << ": normal size reaches 25 mm at depth " << depth
+              << " mm (straight-line bound 24 / ln gamma0 = " << 24 / std::log(gamma0)
+              << "), smallest tangential size on the wall " << smallest_tangential << "\n";
+    CHECK(depth <= previous_depth);
+    CHECK(depth <= 24 / std::log(gamma0) + 10); // 10 mm: the background's spacing
+    CHECK(depth >= std::min(radius - 10, 0.5 * 24 / std::log(gamma0)));
+    // Tangential and axial sizes on the wall are kept for gamma0 >= 2 (exactly)
+    // and nearly at 1.6 (measured 24.15). At 1.25 the normal sizes of the wall
+    // a quarter turn away, whose normal is this wall's tangent, reach across
+    // the pipe (a 71 mm chord: 1 + 71 ln 1.25 = 16.8): measured 11.3 mm.
+    if(gamma0 >= 2)
+      CHECK(smallest_tangential > 25 * (1 - 1e-9));
+    else if(gamma0 >= 1.6)
+      CHECK(smallest_tangential > 0.95 * 25);
+    else
+      CHECK(smallest_tangential > 10);
+    previous_depth = depth;
+  }
+}
+
+TEST_MAIN()
