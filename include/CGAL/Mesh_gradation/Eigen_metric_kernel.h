@@ -253,14 +253,29 @@ public:
   /// and independent of the frames' orientation.
   Frame blend_frames(const Frame& leader, const Frame& follower_paired, FT alpha) const
   {
+    if(alpha == 0)
+      return leader;
+    if(alpha == 1 || leader == follower_paired)
+      return follower_paired;
     return closest_orthonormal_frame((1 - alpha) * leader + alpha * follower_paired);
   }
 
-  /// U V^T for B = U S V^T: the orthonormal frame closest to B (Frobenius norm).
+  /// The orthonormal frame closest to B in the Frobenius norm: the orthogonal
+  /// factor of the polar decomposition B = U H, by Newton's iteration
+  /// U <- (U + U^-T) / 2, which converges quadratically (B is nonsingular here:
+  /// a blend of two frames whose paired directions are at most 90 degrees apart).
+  /// Far cheaper than an SVD, deterministic, and rotation-equivariant.
   Frame closest_orthonormal_frame(const Frame& B) const
   {
-    Eigen::JacobiSVD<Frame> svd(B, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    return svd.matrixU() * svd.matrixV().transpose();
+    Frame U = B;
+    for(int iteration = 0; iteration < 30; ++iteration) {
+      const Frame next = (U + U.inverse().transpose()) / 2;
+      const FT change = (next - U).cwiseAbs().maxCoeff();
+      U = next;
+      if(change <= 4 * std::numeric_limits<FT>::epsilon())
+        break;
+    }
+    return U;
   }
 
   /// An orthonormal frame whose column `index` is the unit vector `axis`.
@@ -291,10 +306,18 @@ public:
   Metric intersect(const Metric& A, const Metric& B) const
   {
     Eigen::SelfAdjointEigenSolver<Metric> a(A);
-    const Vector root = a.eigenvalues().cwiseSqrt();
-    const Metric A_half = a.eigenvectors() * root.asDiagonal() * a.eigenvectors().transpose();
-    const Metric A_minus_half =
-      a.eigenvectors() * root.cwiseInverse().asDiagonal() * a.eigenvectors().transpose();
+    Vector sizes;
+    for(int i = 0; i < D; ++i)
+      sizes[i] = FT(1) / std::sqrt(a.eigenvalues()[i]);
+    return intersect(a.eigenvectors(), sizes, B);
+  }
+
+  /// The same with A given by its spectral form, A = E diag(1/h_i^2) E^T,
+  /// which saves a decomposition when A was just composed.
+  Metric intersect(const Frame& E, const Vector& sizes, const Metric& B) const
+  {
+    const Metric A_half = E * sizes.cwiseInverse().asDiagonal() * E.transpose();
+    const Metric A_minus_half = E * sizes.asDiagonal() * E.transpose();
     Eigen::SelfAdjointEigenSolver<Metric> c(symmetrized(A_minus_half * B * A_minus_half));
     const Vector grown = c.eigenvalues().cwiseMax(FT(1));
     const Metric R = A_half * c.eigenvectors() * grown.asDiagonal() * c.eigenvectors().transpose() * A_half;

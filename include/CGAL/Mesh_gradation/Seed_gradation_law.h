@@ -164,9 +164,7 @@ public:
     if(leader_changed)
       new_leader = k_.compose(L, hl);
     if(follower_changed) {
-      new_follower = k_.compose(F, hf);
-      if(settings.never_coarser)
-        new_follower = k_.intersect(new_follower, follower.metric);
+      new_follower = settings.never_coarser ? k_.intersect(F, hf, follower.metric) : k_.compose(F, hf);
     }
     const unsigned leader_bit = p_leads ? first_end_changed : second_end_changed;
     const unsigned follower_bit = p_leads ? second_end_changed : first_end_changed;
