@@ -389,6 +389,34 @@ TEST_CASE("a rotated axis-aligned field equals the rotated scalar gradations (di
   }
 }
 
+TEST_CASE("the isotropic law through the same traversal reaches the Dijkstra fixed point")
+{
+  std::mt19937 rng(14);
+  std::uniform_real_distribution<double> u(0, 1);
+  const auto dt = random_delaunay_3(800, 4);
+  Indexed_graph ig(dt.points.size(), dt.edges);
+  std::vector<double> h(dt.points.size());
+  std::vector<Eigen::Matrix3d> M;
+  for(double& x : h) {
+    x = u(rng) < 0.05 ? 0.002 : 0.05 + u(rng);
+    M.push_back(Eigen::Matrix3d::Identity() / (x * x));
+  }
+  const auto np = MG::parameters::vertex_point_map(point_map(dt.points, ig.g)).gradation_ratio(1.3);
+  const auto r = MG::grade_metric_field(ig.g, vector_map(M, ig.g), np.gradation_law(MG::Isotropic_gradation_law<K3>()));
+  MG::grade_size_field(ig.g, vector_map(h, ig.g), np);
+  CHECK(r.converged && r.modified_vertices > 200);
+  std::size_t bad = 0;
+  for(std::size_t i = 0; i < h.size(); ++i)
+    bad += std::abs(1 / std::sqrt(M[i](0, 0)) - h[i]) > 1e-12 * h[i] || std::abs(M[i](0, 1)) > 0;
+  CHECK(bad == 0);
+  // The seed law on isotropic tensors is the same law.
+  std::vector<Eigen::Matrix3d> S;
+  for(double x : h)
+    S.push_back(Eigen::Matrix3d::Identity() / (x * x));
+  const auto again = MG::grade_metric_field(ig.g, vector_map(S, ig.g), np);
+  CHECK(again.modified_vertices == 0);
+}
+
 // ---------------------------------------------------------------- determinism, termination
 
 TEST_CASE("same input, same output: edge order and memory layout do not matter")
@@ -513,6 +541,21 @@ TEST_CASE("the visitor sees every modified vertex and the progress")
   CHECK(started == cube.points.size());
   CHECK(modified == r.modified_vertices && modified > 0);
   CHECK(progress >= 1);
+
+  // With std::ref the caller's own visitor is called (its state is kept).
+  struct Stateful : MG::Gradation_visitor_base
+  {
+    std::size_t calls = 0;
+    void on_progress(std::size_t, std::size_t) { ++calls; }
+  } stateful;
+  std::vector<double> h(cube.points.size(), 1.0);
+  h[0] = 0.01;
+  MG::grade_size_field(cube, boost::make_iterator_property_map(h.begin(), boost::identity_property_map()),
+                       MG::parameters::visitor(std::ref(stateful)));
+  CHECK(stateful.calls == 1);
+  MG::grade_metric_field(cube, boost::make_iterator_property_map(M.begin(), boost::identity_property_map()),
+                         MG::parameters::visitor(std::ref(stateful)));
+  CHECK(stateful.calls >= 2);
 }
 
 TEST_CASE("bad tensors and parameters: named, and the caller's map unchanged")

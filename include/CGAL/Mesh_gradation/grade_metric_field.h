@@ -77,8 +77,6 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
   typedef typename CGAL::internal_np::Lookup_named_param_def<
     internal_np::gradation_law_t, NamedParameters, Seed_gradation_law<Kernel> >::type Law;
   typedef typename Law::Metric Metric;
-  typedef typename CGAL::internal_np::Lookup_named_param_def<
-    CGAL::internal_np::visitor_t, NamedParameters, Gradation_visitor_base>::type Visitor;
   static_assert(Kernel::dimension == D,
                 "grade_metric_field: the metric kernel's dimension must be that of the points");
   static_assert(std::is_convertible<typename boost::property_traits<MetricMap>::value_type, Metric>::value,
@@ -101,7 +99,9 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
     else
       return Law(get_parameter(np, internal_np::gradation_law));
   }();
-  Visitor visitor = choose_parameter<Visitor>(parameters::get_parameter_reference(np, CGAL::internal_np::visitor));
+  Gradation_visitor_base default_visitor;
+  auto&& visitor_parameter = parameters::get_parameter_reference(np, CGAL::internal_np::visitor);
+  auto& visitor = internal::visitor_or(visitor_parameter, default_visitor);
 
   const Snapshot snapshot(g, np, function_name);
   const std::size_t n = snapshot.number_of_vertices();

@@ -6,6 +6,7 @@
 
 #include <CGAL/Mesh_gradation/Gradation_graph_traits.h>
 #include <CGAL/Mesh_gradation/Gradation_report.h>
+#include <CGAL/Mesh_gradation/Gradation_visitor_base.h>
 #include <CGAL/Mesh_gradation/Invalid_input_error.h>
 #include <CGAL/Mesh_gradation/internal/Graph_snapshot.h>
 #include <CGAL/Mesh_gradation/internal/common_parameters.h>
@@ -52,6 +53,8 @@ multi-source Dijkstra (each vertex settled once).
   - `vertex_index_map(map)`: vertex -> distinct integer in [0, n); only used to find
     vertices fast; default: the graph's own indices or handles.
   - `geom_traits(traits)`: computes edge lengths; default: the point's kernel.
+  - `visitor(v)`: a `Gradation_visitor_base`-like visitor (`on_started`, `on_vertex_modified`
+    with the sizes before and after, `on_finished`).
 
 \returns a `Gradation_report` (always `converged`; two `edge_visits` per edge).
 \throws Invalid_input_error for gamma0 or a vertex ratio that is not finite and > 1,
@@ -66,6 +69,9 @@ Gradation_report grade_size_field(const Graph& g, SizeMap sizes,
   typedef typename boost::property_traits<SizeMap>::value_type Size;
 
   const double gamma0 = internal::checked_gradation_ratio(np, function_name);
+  Gradation_visitor_base default_visitor;
+  auto&& visitor_parameter = parameters::get_parameter_reference(np, CGAL::internal_np::visitor);
+  auto& visitor = internal::visitor_or(visitor_parameter, default_visitor);
   const internal::Graph_snapshot<Graph, NamedParameters> snapshot(g, np, function_name);
   const std::size_t n = snapshot.number_of_vertices();
 
@@ -86,6 +92,7 @@ Gradation_report grade_size_field(const Graph& g, SizeMap sizes,
   Gradation_report report;
   report.number_of_vertices = n;
   report.number_of_edges = snapshot.graph.number_of_edges();
+  visitor.on_started(n, report.number_of_edges);
   if constexpr(!parameters::is_default_parameter<NamedParameters,
                                                  internal_np::vertex_gradation_ratio_t>::value) {
     const std::vector<double> log_ratio = internal::checked_vertex_log_ratios(
@@ -101,8 +108,11 @@ Gradation_report grade_size_field(const Graph& g, SizeMap sizes,
   for(std::size_t i = 0; i < n; ++i)
     if(h[i] < input[i]) {
       put(sizes, snapshot.vertices[i], Size(h[i]));
+      visitor.on_vertex_modified(snapshot.vertices[i], input[i], h[i]);
       ++report.modified_vertices;
     }
+  visitor.on_progress(report.edge_visits, 0);
+  visitor.on_finished(report);
   return report;
 }
 

@@ -23,6 +23,19 @@ namespace CGAL {
 namespace Mesh_gradation {
 namespace internal {
 
+/// The caller's visitor, by reference: a copy of the one passed with
+/// `visitor(v)`, or the caller's own object with `visitor(std::ref(v))`.
+template <class Default>
+Default& visitor_or(CGAL::internal_np::Param_not_found&, Default& default_visitor)
+{
+  return default_visitor;
+}
+template <class Visitor, class Default>
+Visitor& visitor_or(Visitor& visitor, Default&)
+{
+  return visitor;
+}
+
 /// The global ratio gamma0, checked: finite and > 1.
 template <class NamedParameters>
 double checked_gradation_ratio(const NamedParameters& np, const char* function_name)

@@ -11,18 +11,40 @@
 // paper's repeated edge list needs many passes. Frozen vertices keep their
 // size and still act as sources, and nothing propagates *through* them, which
 // is exactly the fixed point of the per-edge law with their sizes held.
+//
+// Speed (benchmark/README.md): the priority queue is a radix heap on the bits
+// of the sizes, and the arcs of the vertex settled next are prefetched while
+// the current one is relaxed. On a million vertices this is 4-5x faster than
+// a binary heap holding every vertex, with bit-identical results.
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_EXACT_SIZE_GRADATION_H
 #define CGAL_MESH_GRADATION_INTERNAL_EXACT_SIZE_GRADATION_H
 
 #include <CGAL/Mesh_gradation/internal/Edge_graph.h>
 
+#include <CGAL/assertions.h>
+
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdint>
-#include <functional>
-#include <utility>
+#include <cstring>
+#include <initializer_list>
+#include <limits>
 #include <vector>
+
+#if defined(_MSC_VER) && !defined(__clang__)
+#include <intrin.h>
+#endif
+
+// A hint to bring the cache line of `p` in; no effect on results. A macro, not
+// an inline function: GCC 12 -O3 judged such a wrapper free of side effects
+// and dropped some of its calls.
+#if defined(__GNUC__) || defined(__clang__)
+#define CGAL_MESH_GRADATION_PREFETCH(p) __builtin_prefetch(p)
+#else
+#define CGAL_MESH_GRADATION_PREFETCH(p) ((void)0)
+#endif
 
 namespace CGAL {
 namespace Mesh_gradation {
@@ -46,44 +68,210 @@ struct Vertex_growth_rate
   }
 };
 
+/// Index of the highest set bit of x != 0, counted from 1 (1..64).
+inline int highest_bit(std::uint64_t x)
+{
+#if defined(__GNUC__) || defined(__clang__)
+  return 64 - __builtin_clzll(x);
+#elif defined(_MSC_VER) && defined(_M_X64)
+  unsigned long i;
+  _BitScanReverse64(&i, x);
+  return int(i) + 1;
+#else
+  int i = 0;
+  while(x != 0) {
+    x >>= 1;
+    ++i;
+  }
+  return i;
+#endif
+}
+
+/// The priority queue of Dijkstra on sizes: a radix heap (Ahuja, Mehlhorn,
+/// Orlin and Tarjan 1990) of vertices keyed by the bit patterns of their
+/// current sizes, which for non-negative doubles order like the numbers.
+/// Bucket i > 0 holds the vertices whose key's highest bit differing from
+/// `last_` (the last minimum) is bit i - 1, bucket 0 those equal to it; pushes
+/// and pops are O(1) amortized and touch memory sequentially, where a binary
+/// heap of a million entries misses the cache on each level.
+///
+/// Entries are bare vertex numbers (4 bytes, not key + vertex: less memory
+/// traffic): a vertex whose size shrinks is pushed again, and the copies left
+/// behind sit in buckets at least as high as the new one, so they surface only
+/// once the vertex is settled, and are skipped then (one bit per vertex).
+///
+/// A radix heap only accepts keys >= last_. To know the next vertex *before*
+/// relaxing the current one (so that its arcs can be prefetched), bucket 0 is
+/// refilled early, which raises last_ above keys the relaxations may still
+/// push; those go to a small binary heap `below_`, whose keys are all < last_
+/// <= every radix key, so it is served first.
+class Size_queue
+{
+public:
+  typedef std::uint32_t Id;
+  static constexpr Id none = (std::numeric_limits<Id>::max)();
+
+  /// `sizes`: the current size of each vertex, all finite and >= 0; push a
+  /// vertex after lowering its size.
+  explicit Size_queue(const std::vector<double>& sizes)
+    : size_(sizes.data()), settled_((sizes.size() + 63) / 64, 0)
+  {
+    if(!sizes.empty())
+      last_ = key(*std::min_element(sizes.begin(), sizes.end()));
+  }
+
+  void push(Id v)
+  {
+    const std::uint64_t k = key(size_[v]);
+    if(k >= last_) {
+      bucket_[index(k)].push_back(v);
+    } else {
+      below_.push_back(Entry{k, v});
+      std::push_heap(below_.begin(), below_.end(), later);
+    }
+  }
+
+  /// Takes out an unsettled vertex of smallest size and settles it; false if
+  /// there is none left.
+  bool pop(Id& v)
+  {
+    for(;;) {
+      if(!below_.empty()) {
+        std::pop_heap(below_.begin(), below_.end(), later);
+        v = below_.back().vertex;
+        below_.pop_back();
+      } else if(refill()) {
+        v = bucket_[0].back();
+        bucket_[0].pop_back();
+      } else {
+        return false;
+      }
+      if(!is_settled(v)) {
+        settled_[v >> 6] |= std::uint64_t(1) << (v & 63);
+        return true;
+      }
+    }
+  }
+
+  /// The vertex pop() returns next (perhaps a settled copy), or `none`.
+  Id next()
+  {
+    if(!below_.empty())
+      return below_.front().vertex;
+    return refill() ? bucket_[0].back() : none;
+  }
+
+  /// The vertex `k` places after next() in the current run of equal sizes
+  /// (structured meshes have long ones), or `none`. Only a prefetch hint.
+  Id ahead(std::size_t k) const
+  {
+    const std::vector<Id>& b = bucket_[0];
+    return below_.empty() && b.size() > k ? b[b.size() - 1 - k] : none;
+  }
+
+private:
+  struct Entry
+  {
+    std::uint64_t key;
+    Id vertex;
+  };
+  struct Later
+  {
+    bool operator()(const Entry& a, const Entry& b) const { return a.key > b.key; }
+  };
+  static constexpr Later later{};
+
+  static std::uint64_t key(double size)
+  {
+    CGAL_precondition(size >= 0.);
+    size += 0.; // -0 -> +0
+    std::uint64_t k;
+    std::memcpy(&k, &size, sizeof k);
+    return k;
+  }
+  int index(std::uint64_t k) const { return k == last_ ? 0 : highest_bit(k ^ last_); }
+  bool is_settled(Id v) const { return (settled_[v >> 6] >> (v & 63)) & 1; }
+
+  /// Makes bucket 0 non-empty if the radix heap is not; only while below_ is
+  /// empty (it raises last_).
+  bool refill()
+  {
+    if(!bucket_[0].empty())
+      return true;
+    for(int i = 1; i < 65; ++i) {
+      std::vector<Id>& b = bucket_[i];
+      if(b.empty())
+        continue;
+      // Drop the settled copies (their sizes may be below last_), then move
+      // the rest down around the new minimum.
+      std::uint64_t minimum = (std::numeric_limits<std::uint64_t>::max)();
+      std::size_t live = 0;
+      for(const Id v : b)
+        if(!is_settled(v)) {
+          b[live++] = v;
+          minimum = (std::min)(minimum, key(size_[v]));
+        }
+      b.resize(live);
+      if(live == 0)
+        continue;
+      last_ = minimum;
+      for(const Id v : b)
+        bucket_[index(key(size_[v]))].push_back(v);
+      b.clear();
+      return true;
+    }
+    return false;
+  }
+
+  const double* size_;
+  std::vector<std::uint64_t> settled_; // one bit per vertex
+  std::uint64_t last_ = 0;
+  std::array<std::vector<Id>, 65> bucket_;
+  std::vector<Entry> below_;
+};
+
 /// Grades `h` in place; `frozen` is empty or holds one flag per vertex.
+/// Sizes must be finite and >= 0, growth rates >= 0.
 /// Returns the number of arcs examined (each edge once from each end).
 template <int Dimension, class GrowthRate>
 std::size_t grade_sizes_exactly(const Edge_graph<Dimension>& graph, const GrowthRate& rate,
                                 const std::vector<unsigned char>& frozen, std::vector<double>& h)
 {
   typedef std::uint32_t Id;
-  typedef std::pair<double, Id> Entry;
   const std::size_t n = graph.number_of_vertices();
-
-  std::vector<Entry> heap;
-  heap.reserve(n + n / 2);
-  for(std::size_t i = 0; i < n; ++i)
-    heap.emplace_back(h[i], Id(i));
-  const auto later = std::greater<Entry>();
-  std::make_heap(heap.begin(), heap.end(), later);
-
-  std::size_t visits = 0;
   const std::size_t* row = graph.row_begin.data();
   const Id* target = graph.arc_target.data();
   const double* length = graph.arc_length.data();
   const bool has_frozen = !frozen.empty();
-  while(!heap.empty()) {
-    std::pop_heap(heap.begin(), heap.end(), later);
-    const Entry top = heap.back();
-    heap.pop_back();
-    const Id u = top.second;
-    const double hu = top.first;
-    if(hu != h[u])
-      continue; // superseded by a smaller size pushed later
+
+  Size_queue queue(h);
+  for(std::size_t i = 0; i < n; ++i)
+    queue.push(Id(i));
+
+  std::size_t visits = 0;
+  Id u;
+  while(queue.pop(u)) {
+    // Prefetch the arcs of the vertex settled next, and in a run of equal
+    // sizes of one further ahead: which vertex comes next depends on the
+    // relaxations, so without this every vertex waits for its arcs' cache
+    // misses one after the other.
+    for(const Id w : {queue.next(), queue.ahead(8)})
+      if(w != Size_queue::none) {
+        CGAL_MESH_GRADATION_PREFETCH(target + row[w]);
+        CGAL_MESH_GRADATION_PREFETCH(length + row[w]);
+      }
+    const Id far = queue.ahead(16); // only its row offset: it is needed first
+    if(far != Size_queue::none)
+      CGAL_MESH_GRADATION_PREFETCH(row + far);
+
+    const double hu = h[u];
     visits += row[u + 1] - row[u];
     for(std::size_t a = row[u]; a < row[u + 1]; ++a) {
       const Id v = target[a];
       const double candidate = hu + length[a] * rate(u, v);
       if(candidate < h[v] && !(has_frozen && frozen[v])) {
         h[v] = candidate;
-        heap.emplace_back(candidate, v);
-        std::push_heap(heap.begin(), heap.end(), later);
+        queue.push(v);
       }
     }
   }
@@ -93,5 +281,7 @@ std::size_t grade_sizes_exactly(const Edge_graph<Dimension>& graph, const Growth
 } // namespace internal
 } // namespace Mesh_gradation
 } // namespace CGAL
+
+#undef CGAL_MESH_GRADATION_PREFETCH
 
 #endif // CGAL_MESH_GRADATION_INTERNAL_EXACT_SIZE_GRADATION_H
