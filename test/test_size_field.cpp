@@ -354,7 +354,7 @@ TEST_CASE("bad points and bad per-vertex ratios name the vertex")
   }
 }
 
-TEST_CASE("inconsistent vertex_index_map is an error; empty graph is not")
+TEST_CASE("repeated vertex_index_map values are an error, sparse ones are not; empty graph is not")
 {
   auto t = figure_12_chain();
   std::vector<int> index{0, 1, 1, 3, 4}; // two vertices share index 1
@@ -368,6 +368,14 @@ TEST_CASE("inconsistent vertex_index_map is an error; empty graph is not")
   CHECK(e.parameter() == "vertex_index_map");
   CHECK(e.vertex_index() == 2);
   CHECK(h == std::vector<double>({0.2, 1, 1, 1, 1}));
+
+  // Sparse or negative index values are accepted (only distinctness matters).
+  std::vector<long> sparse{0, 1000000000L, 5, -3, 7};
+  std::vector<double> hs{0.2, 1, 1, 1, 1};
+  MG::grade_size_field(t.g, t.size_map(hs), MG::parameters::vertex_point_map(t.point_map()).gradation_ratio(3.)
+    .vertex_index_map(boost::make_iterator_property_map(sparse.begin(), get(boost::vertex_index, t.g))));
+  CHECK_CLOSE(hs[1], 0.2 + 0.3 * std::log(3.), 1e-15);
+  CHECK_CLOSE(hs[2], 0.2 + 0.6 * std::log(3.), 1e-15);
 
   Graph empty;
   std::vector<Point_2> no_points;

@@ -21,8 +21,9 @@ struct Gradation_settings
   /// Reductions of at most this relative amount are not applied, so that a
   /// converged field is an exact fixed point.
   double change_tolerance = 1e-12;
-  /// Default mode: every rebuilt tensor is intersected with its previous
-  /// value, so no directional size ever grows. `false`: the paper's literal law.
+  /// Default mode: a rebuilt follower is intersected with its previous value
+  /// (the leader keeps its frame and its sizes only shrink), so no directional
+  /// size ever grows. `false`: the paper's literal law.
   bool never_coarser = true;
 };
 

@@ -91,7 +91,7 @@ public:
 
   Metric compose(const Spectral_form& s) const { return compose(s.frame, s.sizes); }
 
-  /// h I: the isotropic metric of size h.
+  /// The isotropic metric of size h: I / h^2.
   Metric isotropic(FT h) const { return Metric::Identity() / (h * h); }
 
   /// Classifies with the relative tolerance `tau` and snaps: an isotropic
@@ -302,7 +302,7 @@ public:
 
   /// Intersection by simultaneous reduction, in the symmetric form
   /// A^1/2 Q max(1, L) Q^T A^1/2 with A^-1/2 B A^-1/2 = Q L Q^T: the result is
-  /// >= A and >= B (Loewner order), a minimal such bound (no largest exists).
+  /// >= A and >= B (Loewner order), a minimal such bound (no least upper bound exists).
   Metric intersect(const Metric& A, const Metric& B) const
   {
     Eigen::SelfAdjointEigenSolver<Metric> a(A);

@@ -12,8 +12,9 @@ namespace Mesh_gradation {
 /// What a gradation run did. Returned by `grade_size_field()` and `grade_metric_field()`.
 struct Gradation_report
 {
-  /// `true` when the field reached the fixed point (every edge satisfies the
-  /// gradation bound); `false` only when a cap on edge visits stopped the run.
+  /// `true` when the run reached the law's fixed point: no edge needs a change
+  /// (up to the change tolerance; an edge next to a frozen vertex may stay beyond
+  /// the bound). `false` only when the cap on edge visits stopped the run.
   bool converged = true;
   /// Number of edge examinations. For `grade_size_field()` each edge is examined
   /// once from each end (two per edge); for tensors, once per queue visit.

@@ -17,9 +17,11 @@ namespace Mesh_gradation {
 /// `CGAL::parameters::visitor(v)`, or `visitor(std::ref(v))` to keep its state.
 struct Gradation_visitor_base
 {
-  /// Before any work, with the size of the graph.
+  /// After the parameters are checked and the graph is read, before the field
+  /// is checked (an Invalid_input_error may still follow, without on_finished).
   void on_started(std::size_t /*number_of_vertices*/, std::size_t /*number_of_edges*/) {}
-  /// During the traversal, after every `number_of_edges` edge visits and at the end.
+  /// grade_metric_field: after every `number_of_edges` edge visits and at the end
+  /// of the traversal (not at all on a graph without edges); grade_size_field: once.
   void on_progress(std::size_t /*edge_visits*/, std::size_t /*queued_edges*/) {}
   /// Once per modified vertex, when the result is written to the caller's map.
   template <class VertexDescriptor, class Value>

@@ -32,7 +32,8 @@ public:
       vertex_index_(vertex_index), position_(std::move(position))
   {}
 
-  /// The name of the faulty input: a named parameter or the field argument.
+  /// The name of the faulty input: a named parameter, the field argument
+  /// (`"sizes"`, `"metrics"`), or `"graph"` for an inconsistent graph.
   const std::string& parameter() const { return parameter_; }
   /// `true` if the error concerns one vertex.
   bool has_vertex() const { return vertex_index_ != no_vertex; }

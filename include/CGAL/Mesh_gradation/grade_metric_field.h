@@ -38,7 +38,9 @@ to every edge, and again to the edges of every vertex that changes, until no
 edge needs a change. The processing order is part of the result and is fixed by
 the vertex numbering alone (edges sorted by (smaller, larger) vertex number,
 then first in, first out): the same input gives the same output, bit for bit,
-whatever the memory layout of the mesh.
+whatever the order in which the mesh lists its edges and wherever its elements
+live in memory. The numbering follows `vertices(g)`: for a triangulation that
+order reflects its history of insertions and removals.
 
 \tparam Graph as for `grade_size_field()`.
 \tparam MetricMap a `ReadWritePropertyMap` from the vertex descriptor to the
@@ -59,8 +61,8 @@ whatever the memory layout of the mesh.
     `geom_traits`, `gradation_ratio` (default 1.5) as for `grade_size_field()`.
 
 \throws Invalid_input_error for a tensor that is not finite, symmetric (relative
-        tolerance 1e-10) and positive definite, and for the cases of `grade_size_field()`;
-        the caller's map is then untouched.
+        tolerance 1e-10) and positive definite, an `isotropy_tolerance` outside [1e-12, 1e-5],
+        and for the cases of `grade_size_field()`; the caller's map is then untouched.
 */
 template <class Graph, class MetricMap, class NamedParameters = parameters::Default_named_parameters>
 Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,

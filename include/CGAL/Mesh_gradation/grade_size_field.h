@@ -54,7 +54,7 @@ multi-source Dijkstra (each vertex settled once).
     vertices fast; default: the graph's own indices or handles.
   - `geom_traits(traits)`: computes edge lengths; default: the point's kernel.
   - `visitor(v)`: a `Gradation_visitor_base`-like visitor (`on_started`, `on_vertex_modified`
-    with the sizes before and after, `on_finished`).
+    with the sizes before and after, `on_progress` once at the end, `on_finished`).
 
 \returns a `Gradation_report` (always `converged`; two `edge_visits` per edge).
 \throws Invalid_input_error for gamma0 or a vertex ratio that is not finite and > 1,

@@ -32,27 +32,51 @@ namespace internal {
 
 constexpr std::uint32_t no_number = (std::numeric_limits<std::uint32_t>::max)();
 
-/// Numbers keyed by a dense integer key.
-class Dense_numbering
+/// Numbers keyed by an integer: a direct table when the keys are dense
+/// (indices, possibly with the gaps of removed elements), a hash map otherwise,
+/// so that no key value can cause a huge allocation.
+class Integer_numbering
 {
 public:
-  /// Returns false if `key` was given a number already.
-  bool insert(std::size_t key, std::uint32_t number)
+  void insert(std::size_t key, std::uint32_t number) { pending_.emplace_back(key, number); }
+
+  /// Builds the table; returns the number of a vertex whose key repeats an
+  /// earlier one, or no_number.
+  std::uint32_t finish()
   {
-    if(key >= table_.size())
-      table_.resize((std::max)(key + 1, 2 * table_.size()), no_number);
-    if(table_[key] != no_number)
-      return false;
-    table_[key] = number;
-    return true;
+    std::size_t largest = 0;
+    for(const auto& kn : pending_)
+      largest = (std::max)(largest, kn.first);
+    dense_ = largest < 4 * pending_.size() + 1024;
+    if(dense_)
+      table_.assign(pending_.empty() ? 0 : largest + 1, no_number);
+    std::uint32_t duplicate = no_number;
+    for(const auto& kn : pending_) {
+      const bool fresh = dense_ ? (table_[kn.first] == no_number) : sparse_.emplace(kn.first, kn.second).second;
+      if(!fresh) {
+        duplicate = kn.second;
+        break;
+      }
+      if(dense_)
+        table_[kn.first] = kn.second;
+    }
+    std::vector<std::pair<std::size_t, std::uint32_t> >().swap(pending_);
+    return duplicate;
   }
+
   std::uint32_t find(std::size_t key) const
   {
-    return key < table_.size() ? table_[key] : no_number;
+    if(dense_)
+      return key < table_.size() ? table_[key] : no_number;
+    const auto it = sparse_.find(key);
+    return it == sparse_.end() ? no_number : it->second;
   }
 
 private:
+  std::vector<std::pair<std::size_t, std::uint32_t> > pending_;
+  bool dense_ = true;
   std::vector<std::uint32_t> table_;
+  std::unordered_map<std::size_t, std::uint32_t> sparse_;
 };
 
 /// Numbers keyed by the address of an element of type T.
@@ -67,7 +91,7 @@ class Address_numbering
   };
 
 public:
-  bool insert(const T* element, std::uint32_t number)
+  void insert(const T* element, std::uint32_t number)
   {
     const std::uintptr_t a = reinterpret_cast<std::uintptr_t>(element);
     if(!runs_.empty()) {
@@ -75,28 +99,22 @@ public:
       if(a == last.first_address + stride * last.count &&
          number == last.first_number + last.count) {
         ++last.count;
-        return true;
+        return;
       }
     }
-    sorted_ = false;
     runs_.push_back(Run{a, number, 1});
-    return true;
   }
 
-  /// Sorts the runs by address; duplicates are reported by `has_overlap()`.
-  void finish()
+  /// Sorts the runs by address; returns the number of an element listed
+  /// twice (overlapping runs), or no_number.
+  std::uint32_t finish()
   {
     std::sort(runs_.begin(), runs_.end(),
               [](const Run& x, const Run& y) { return x.first_address < y.first_address; });
-    sorted_ = true;
-  }
-
-  bool has_overlap() const
-  {
     for(std::size_t i = 1; i < runs_.size(); ++i)
       if(runs_[i].first_address < runs_[i - 1].first_address + stride * runs_[i - 1].count)
-        return true;
-    return false;
+        return runs_[i].first_number;
+    return no_number;
   }
 
   std::uint32_t find(const T* element) const
@@ -130,7 +148,6 @@ private:
   }
 
   std::vector<Run> runs_;
-  bool sorted_ = true;
   mutable std::size_t last_ = 0;
 };
 
@@ -168,36 +185,41 @@ public:
   Vertex_numbering() = default;
   explicit Vertex_numbering(const Index_map_or_nothing& index_map) : index_map_(index_map) {}
 
-  /// Returns false if v (or its index) was numbered before.
-  bool insert(const VertexDescriptor& v, std::uint32_t number)
+  void insert(const VertexDescriptor& v, std::uint32_t number)
   {
     if constexpr(use_index_map) {
-      return dense_.insert(static_cast<std::size_t>(get(index_map_, v)), number);
+      integer_.insert(static_cast<std::size_t>(get(index_map_, v)), number);
     } else if constexpr(use_integer) {
-      return dense_.insert(static_cast<std::size_t>(v), number);
+      integer_.insert(static_cast<std::size_t>(v), number);
     } else if constexpr(use_address) {
-      return address_.insert(&*v, number);
+      address_.insert(&*v, number);
     } else {
-      return hashed_.emplace(v, number).second;
+      if(!hashed_.emplace(v, number).second && duplicate_ == no_number)
+        duplicate_ = number;
     }
   }
 
-  /// Returns false if two vertices share a key.
-  bool finish()
+  /// Call once all vertices are inserted. Returns the number of a vertex whose
+  /// key (index or element) repeats an earlier one, or no_number.
+  std::uint32_t finish()
   {
-    if constexpr(use_address) {
-      address_.finish();
-      return !address_.has_overlap();
-    }
-    return true;
+    if constexpr(use_index_map || use_integer)
+      return integer_.finish();
+    else if constexpr(use_address)
+      return address_.finish();
+    else
+      return duplicate_;
   }
+
+  /// True if keys come from the caller's vertex_index_map.
+  static constexpr bool uses_index_map() { return use_index_map; }
 
   std::uint32_t find(const VertexDescriptor& v) const
   {
     if constexpr(use_index_map) {
-      return dense_.find(static_cast<std::size_t>(get(index_map_, v)));
+      return integer_.find(static_cast<std::size_t>(get(index_map_, v)));
     } else if constexpr(use_integer) {
-      return dense_.find(static_cast<std::size_t>(v));
+      return integer_.find(static_cast<std::size_t>(v));
     } else if constexpr(use_address) {
       return address_.find(&*v);
     } else {
@@ -208,7 +230,8 @@ public:
 
 private:
   Index_map_or_nothing index_map_{};
-  Dense_numbering dense_;
+  std::uint32_t duplicate_ = no_number;
+  Integer_numbering integer_;
   Address_numbering<Element> address_;
   std::unordered_map<VertexDescriptor, std::uint32_t, boost::hash<VertexDescriptor> > hashed_;
 };

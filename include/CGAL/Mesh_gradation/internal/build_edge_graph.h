@@ -59,18 +59,22 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
                                     describe_vertex(number, xyz) +
                                     " has a non-finite coordinate (vertex_point_map)",
                                   "vertex_point_map", number, {xyz.begin(), xyz.end()});
-    if(!numbering.insert(v, Id(number)))
-      throw Invalid_input_error(std::string(function_name) + ": " +
-                                  describe_vertex(number, xyz) +
-                                  " has the same index as an earlier vertex (vertex_index_map)",
-                                "vertex_index_map", number, {xyz.begin(), xyz.end()});
+    numbering.insert(v, Id(number));
     vertex_list.push_back(v);
     points.push_back(p);
     graph.position.push_back(xyz);
   }
-  if(!numbering.finish())
-    throw Invalid_input_error(std::string(function_name) +
-                                ": the graph enumerates a vertex twice", "graph");
+  const std::uint32_t duplicate = numbering.finish();
+  if(duplicate != no_number) {
+    const auto& xyz = graph.position[duplicate];
+    if(Numbering::uses_index_map())
+      throw Invalid_input_error(std::string(function_name) + ": " + describe_vertex(duplicate, xyz) +
+                                  " has the same vertex_index_map value as another vertex",
+                                "vertex_index_map", duplicate, {xyz.begin(), xyz.end()});
+    throw Invalid_input_error(std::string(function_name) + ": the graph lists " +
+                                describe_vertex(duplicate, xyz) + " twice among its vertices",
+                              "graph", duplicate, {xyz.begin(), xyz.end()});
+  }
   const std::size_t n = vertex_list.size();
 
   // Edges, as pairs of numbers; loops dropped.

@@ -14,8 +14,9 @@
 //
 // Speed (benchmark/README.md): the priority queue is a radix heap on the bits
 // of the sizes, and the arcs of the vertex settled next are prefetched while
-// the current one is relaxed. On a million vertices this is 4-5x faster than
-// a binary heap holding every vertex, with bit-identical results.
+// the current one is relaxed. Against a binary heap holding every vertex this
+// is 5-7x faster on a million-vertex structured cube and 2x on a million-point
+// Delaunay graph, with bit-identical results.
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_EXACT_SIZE_GRADATION_H
 #define CGAL_MESH_GRADATION_INTERNAL_EXACT_SIZE_GRADATION_H

@@ -129,9 +129,10 @@ Worklist_result run_worklist(const Edge_graph<Dimension>& g, const Edge_table& e
     ++result.edge_visits;
 
     const std::uint32_t p = edges.first[e], q = edges.second[e];
-    Edge_view<typename Law::FT, Vector> view{g.arc_length[edges.arc[e]], rate(p, q), Vector()};
+    typedef typename Law::FT FT;
+    Edge_view<FT, Vector> view{FT(g.arc_length[edges.arc[e]]), FT(rate(p, q)), Vector()};
     for(int i = 0; i < Dimension; ++i)
-      view.vector[i] = g.position[q][std::size_t(i)] - g.position[p][std::size_t(i)];
+      view.vector[i] = FT(g.position[q][std::size_t(i)] - g.position[p][std::size_t(i)]);
     const bool p_frozen = !frozen.empty() && frozen[p];
     const bool q_frozen = !frozen.empty() && frozen[q];
     const Vertex_view<Metric, Cache> vp{values[p], cache[p], p, p_frozen};
