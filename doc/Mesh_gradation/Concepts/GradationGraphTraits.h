@@ -28,8 +28,11 @@ template <> struct Gradation_graph_traits<My_mesh> {
 
 <b>Vertex numbering.</b> Vertices are numbered 0, 1, ... in the order
 `vertices(g)` lists them. Results that depend on an order (tensor gradation)
-depend on this numbering only, never on the order of `for_each_edge()` nor on
-memory layout. Error messages name vertices by this number.
+depend on this numbering only, never on the order of `for_each_edge()`, on a
+`vertex_index_map` or on addresses. (For container-based meshes the order of
+`vertices(g)` itself follows the container: for a `Triangulation_3` it depends
+on the history of insertions and removals.) Error messages name vertices by
+this number.
 
 <b>Finding vertices.</b> To map a descriptor to its number the package uses,
 in this order: the `vertex_index_map` named parameter if given; the
