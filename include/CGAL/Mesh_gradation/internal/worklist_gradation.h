@@ -99,31 +99,36 @@ Worklist_result run_worklist(const Edge_graph<Dimension>& g, const Edge_table& e
     cache.push_back(law.make_cache(values[i], settings));
 
   // A ring buffer holds each edge at most once: capacity m suffices.
+  // (Wrap-around by comparison: a division per push and pop costs more than the test.)
   std::vector<std::uint32_t> queue(m);
   std::vector<unsigned char> queued(m, 1);
   for(std::size_t e = 0; e < m; ++e)
     queue[e] = std::uint32_t(e);
-  std::size_t head = 0, count = m;
+  std::size_t head = 0, tail = 0, count = m;
 
   const auto enqueue_edges_of = [&](std::uint32_t w) {
     for(std::size_t a = g.row_begin[w]; a < g.row_begin[w + 1]; ++a) {
       const std::uint32_t e = edges.arc_edge[a];
       if(!queued[e]) {
         queued[e] = 1;
-        queue[(head + count) % m] = e;
+        queue[tail] = e;
+        if(++tail == m)
+          tail = 0;
         ++count;
       }
     }
   };
 
   Metric new_p = values[0], new_q = values[0];
+  std::size_t until_progress = m;
   while(count > 0) {
     if(result.edge_visits >= maximum_visits) {
       result.converged = false;
       break;
     }
     const std::uint32_t e = queue[head];
-    head = (head + 1) % m;
+    if(++head == m)
+      head = 0;
     --count;
     queued[e] = 0; // before processing: the edge may need another visit
     ++result.edge_visits;
@@ -148,8 +153,10 @@ Worklist_result run_worklist(const Edge_graph<Dimension>& g, const Edge_table& e
       cache[q] = law.make_cache(values[q], settings);
       enqueue_edges_of(q);
     }
-    if(result.edge_visits % m == 0)
+    if(--until_progress == 0) {
+      until_progress = m;
       on_progress(result.edge_visits, count);
+    }
   }
   on_progress(result.edge_visits, count);
   return result;
