@@ -9,6 +9,7 @@
 
 #include "structured_cube_mesh.h"
 #include "test_harness.h"
+#include "tensor_helpers.h"
 
 #include <CGAL/Mesh_gradation.h>
 
@@ -40,28 +41,10 @@ typedef MG::Eigen_metric_kernel<double, 3> K3;
 
 namespace {
 
-const double pi = 3.14159265358979323846;
-
-Eigen::Matrix2d rotation_2(double degrees)
-{
-  const double t = degrees * pi / 180;
-  Eigen::Matrix2d R;
-  R << std::cos(t), -std::sin(t), std::sin(t), std::cos(t);
-  return R;
-}
-
-Eigen::Matrix3d random_rotation(std::mt19937& rng)
-{
-  std::normal_distribution<double> g;
-  return Eigen::Quaterniond(g(rng), g(rng), g(rng), g(rng)).normalized().toRotationMatrix();
-}
-
-template <int D>
-Eigen::Matrix<double, D, D> metric_from(const Eigen::Matrix<double, D, D>& R, const Eigen::Matrix<double, D, 1>& h)
-{
-  Eigen::Matrix<double, D, D> M = R * h.cwiseProduct(h).cwiseInverse().asDiagonal() * R.transpose();
-  return (M + M.transpose()) / 2;
-}
+using tensor_helpers::pi;
+using tensor_helpers::random_rotation;
+using tensor_helpers::rotation_2;
+using tensor_helpers::metric_from;
 
 // A graph of our own numbering (vecS adjacency_list) copied from any edge list.
 struct Indexed_graph

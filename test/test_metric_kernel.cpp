@@ -7,6 +7,7 @@
 // interpolation, and the validity check.
 
 #include "test_harness.h"
+#include "tensor_helpers.h"
 
 #include <CGAL/Mesh_gradation/Eigen_metric_kernel.h>
 
@@ -19,22 +20,9 @@ typedef MG::Eigen_metric_kernel<double, 3> K3;
 
 namespace {
 
-const double pi = 3.14159265358979323846;
-
-Eigen::Matrix2d rotation_2(double degrees)
-{
-  const double t = degrees * pi / 180;
-  Eigen::Matrix2d R;
-  R << std::cos(t), -std::sin(t), std::sin(t), std::cos(t);
-  return R;
-}
-
-Eigen::Matrix3d random_rotation(std::mt19937& rng)
-{
-  std::normal_distribution<double> g;
-  Eigen::Quaterniond q(g(rng), g(rng), g(rng), g(rng));
-  return q.normalized().toRotationMatrix();
-}
+using tensor_helpers::pi;
+using tensor_helpers::random_rotation;
+using tensor_helpers::rotation_2;
 
 
 } // namespace
