@@ -41,6 +41,10 @@
 #include <utility>
 #include <vector>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef K::Point_3 Point_3;
 namespace MG = CGAL::Mesh_gradation;
@@ -150,6 +154,8 @@ double example_1_size(double x, double, double z)
 // Measurement helpers.
 
 typedef std::chrono::steady_clock Clock;
+
+bool failures = false; // a check failed: exit status 1
 
 double seconds_since(Clock::time_point start)
 {
@@ -454,8 +460,10 @@ void bench_mesh(const std::string& title, const Mesh& mesh, const std::vector<do
     for(std::size_t i = 0; i < nv; ++i)
       if(get(sizes, snapshot.vertices[i]) != exact[i])
         ++mismatches;
-    if(mismatches != 0)
+    if(mismatches != 0) {
       std::printf("ERROR: the full call and the Dijkstra differ at %zu vertices\n", mismatches);
+      failures = true;
+    }
 
     // The bound on every arc: h(v) <= h(u) + L ln(gamma0).
     row.max_bound_excess = 0;
@@ -486,6 +494,8 @@ void bench_mesh(const std::string& title, const Mesh& mesh, const std::vector<do
       for(std::size_t i = 0; i < nv; ++i)
         row.max_relative_difference = (std::max)(row.max_relative_difference,
                                                  std::abs(fifo[i] - exact[i]) / exact[i]);
+    if(row.max_relative_difference > 1e-12 || row.max_bound_excess > 1e-12)
+      failures = true;
     rows.push_back(row);
     std::fflush(stdout);
   }
@@ -510,9 +520,10 @@ void bench_mesh(const std::string& title, const Mesh& mesh, const std::vector<do
                 " speed-up (FIFO / Dijkstra) | max rel. difference | max bound excess | extra peak MiB |\n");
     std::printf("|---|---|---|---|---|---|---|---|\n");
     for(const Row& r : rows)
-      std::printf("| %g | %s | %.2f | %.2f | %.1f | %.1e | %.1e | %.0f |\n", r.gamma0,
+      std::printf("| %g | %s | %.2f | %.2f | %.1f | %.1e %s | %.1e | %.0f |\n", r.gamma0,
                   r.baseline.str().c_str(), r.baseline_pops_per_edge, 2 * r.baseline_pops_per_edge,
-                  r.baseline.median / r.dijkstra.median, r.max_relative_difference, r.max_bound_excess,
+                  r.baseline.median / r.dijkstra.median, r.max_relative_difference,
+                  r.max_relative_difference <= 1e-12 ? "(ok)" : "(FAIL)", r.max_bound_excess,
                   r.baseline_extra_mib);
   }
   std::printf("\nprocess peak memory (VmHWM since the last reset) %.0f MiB, RSS now %.0f MiB\n",
@@ -566,6 +577,12 @@ void bench_delaunay(const Options& o)
 int main(int argc, char** argv)
 {
   const Options o = parse(argc, argv);
+#if defined(__GLIBC__)
+  // Large blocks come from and go back to the system at once, as in a program
+  // that grades once: per-phase peaks are then meaningful, and each run pays
+  // for touching fresh memory instead of reusing the previous run's pages.
+  mallopt(M_MMAP_THRESHOLD, 1 << 20);
+#endif
   std::printf("bench_size_field: runs %d, baseline runs %d, gamma0 =", o.runs, o.baseline_runs);
   for(double g : o.gammas)
     std::printf(" %g", g);
@@ -574,5 +591,5 @@ int main(int argc, char** argv)
     bench_cube(o);
   if(o.mesh == "delaunay" || o.mesh == "both")
     bench_delaunay(o);
-  return 0;
+  return failures ? 1 : 0;
 }
