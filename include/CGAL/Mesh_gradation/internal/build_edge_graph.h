@@ -14,6 +14,8 @@
 #include <CGAL/Mesh_gradation/internal/error_messages.h>
 #include <CGAL/Mesh_gradation/internal/point_access.h>
 
+#include <CGAL/assertions.h>
+
 #include <boost/property_map/property_map.hpp>
 
 #include <algorithm>
@@ -77,8 +79,10 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   }
   const std::size_t n = vertex_list.size();
 
-  // Edges, as pairs of numbers; loops dropped.
+  // Edges, as pairs of numbers; loops dropped. (Volume meshes have about 7
+  // edges per vertex; reserving address space only costs what is touched.)
   std::vector<std::pair<Id, Id> > pairs;
+  pairs.reserve(8 * n);
   Traits::for_each_edge(g, [&](const auto& a, const auto& b) {
     const Id u = numbering.find(a), v = numbering.find(b);
     if(u == no_number || v == no_number)
@@ -123,10 +127,20 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   target.shrink_to_fit();
   graph.arc_target = std::move(target);
 
+  // One length per edge, stored on both arcs: rows are sorted, so for v > u
+  // the arc v -> u is the next unfilled lower arc of row v as u increases.
   graph.arc_length.resize(out);
+  std::vector<std::size_t> lower_cursor(graph.row_begin.begin(), graph.row_begin.end() - 1);
   for(std::size_t u = 0; u < n; ++u)
-    for(std::size_t a = graph.row_begin[u]; a < graph.row_begin[u + 1]; ++a)
-      graph.arc_length[a] = Geometry::length(gt, points[u], points[graph.arc_target[a]]);
+    for(std::size_t a = graph.row_begin[u]; a < graph.row_begin[u + 1]; ++a) {
+      const Id v = graph.arc_target[a];
+      if(v > u) {
+        const double L = Geometry::length(gt, points[u], points[v]);
+        graph.arc_length[a] = L;
+        CGAL_assertion(graph.arc_target[lower_cursor[v]] == u);
+        graph.arc_length[lower_cursor[v]++] = L;
+      }
+    }
 }
 
 } // namespace internal
