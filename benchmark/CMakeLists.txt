@@ -2,3 +2,10 @@
 # MESH_GRADATION_WARNINGS_AS_ERRORS). Not run by ctest; see README.md.
 add_executable(bench_size_field bench_size_field.cpp)
 target_link_libraries(bench_size_field PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
+
+add_executable(bench_metric_field bench_metric_field.cpp)
+target_include_directories(bench_metric_field PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+target_link_libraries(bench_metric_field PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
+
+add_executable(bench_eigensolver bench_eigensolver.cpp)
+target_link_libraries(bench_eigensolver PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
