@@ -279,6 +279,26 @@ struct Info_map
 };
 } // namespace
 
+TEST_CASE("degenerate 3D triangulations: coplanar points (dimension 2), collinear (1), one vertex")
+{
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Point_3> plane, line;
+  for(int i = 0; i < 300; ++i) {
+    plane.emplace_back(u(rng), u(rng), 0.5);
+    line.emplace_back(u(rng), 0.25, 0.75);
+  }
+  CGAL::Delaunay_triangulation_3<K> flat(plane.begin(), plane.end()), thin(line.begin(), line.end());
+  CHECK(flat.dimension() == 2 && thin.dimension() == 1);
+  check_triangulation_3(flat, 300);
+  check_triangulation_3(thin, 300);
+  CGAL::Delaunay_triangulation_3<K> single;
+  const auto v = single.insert(Point_3(1, 2, 3));
+  std::map<CGAL::Delaunay_triangulation_3<K>::Vertex_handle, double> h{{v, 0.5}};
+  const auto r = MG::grade_size_field(single, boost::make_assoc_property_map(h));
+  CHECK(r.number_of_vertices == 1 && r.number_of_edges == 0 && h[v] == 0.5);
+}
+
 TEST_CASE("Delaunay_triangulation_3: vertex info as the size map; two builds agree")
 {
   auto pts = random_points_3(1000, 4);
