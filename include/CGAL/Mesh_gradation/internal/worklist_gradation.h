@@ -20,7 +20,8 @@
 #include <CGAL/Mesh_gradation/Edge_law_interface.h>
 #include <CGAL/Mesh_gradation/internal/Edge_graph.h>
 
-#include <algorithm>
+#include <CGAL/assertions.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -47,23 +48,20 @@ Edge_table make_edge_table(const Edge_graph<Dimension>& g)
   t.first.reserve(g.number_of_edges());
   t.second.reserve(g.number_of_edges());
   t.arc.reserve(g.number_of_edges());
-  for(std::size_t u = 0; u < n; ++u)
-    for(std::size_t a = g.row_begin[u]; a < g.row_begin[u + 1]; ++a)
-      if(g.arc_target[a] > u) {
-        t.arc_edge[a] = std::uint32_t(t.first.size());
-        t.first.push_back(std::uint32_t(u));
-        t.second.push_back(g.arc_target[a]);
-        t.arc.push_back(a);
-      }
-  // The reverse arcs: find u in the (sorted) row of v.
+  // Rows are sorted: as u increases, the arc v -> u of an edge (u, v), u < v,
+  // is the next unfilled lower arc of row v (as for the lengths of the snapshot).
+  std::vector<std::size_t> lower_cursor(g.row_begin.begin(), g.row_begin.end() - 1);
   for(std::size_t u = 0; u < n; ++u)
     for(std::size_t a = g.row_begin[u]; a < g.row_begin[u + 1]; ++a) {
       const std::uint32_t v = g.arc_target[a];
-      if(v < u) {
-        const auto row_first = g.arc_target.begin() + std::ptrdiff_t(g.row_begin[v]);
-        const auto row_last = g.arc_target.begin() + std::ptrdiff_t(g.row_begin[v + 1]);
-        const auto it = std::lower_bound(row_first, row_last, std::uint32_t(u));
-        t.arc_edge[a] = t.arc_edge[std::size_t(it - g.arc_target.begin())];
+      if(v > u) {
+        const std::uint32_t e = std::uint32_t(t.first.size());
+        t.arc_edge[a] = e;
+        CGAL_assertion(g.arc_target[lower_cursor[v]] == u);
+        t.arc_edge[lower_cursor[v]++] = e;
+        t.first.push_back(std::uint32_t(u));
+        t.second.push_back(v);
+        t.arc.push_back(a);
       }
     }
   return t;
