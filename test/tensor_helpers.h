@@ -38,6 +38,16 @@ Eigen::Matrix<double, D, D> metric_from(const Eigen::Matrix<double, D, D>& R, co
   return (M + M.transpose()) / 2;
 }
 
+/// Random axis-aligned sizes: mostly coarse, a few small sources.
+inline Eigen::Vector3d random_sizes(std::mt19937& rng)
+{
+  std::uniform_real_distribution<double> u(0, 1);
+  Eigen::Vector3d h;
+  for(int i = 0; i < 3; ++i)
+    h[i] = u(rng) < 0.08 ? 0.003 + 0.01 * u(rng) : 0.1 + 0.4 * u(rng);
+  return h;
+}
+
 } // namespace tensor_helpers
 
 #endif // MESH_GRADATION_TEST_TENSOR_HELPERS_H

@@ -10,6 +10,7 @@
 #include "structured_cube_mesh.h"
 #include "test_harness.h"
 #include "tensor_helpers.h"
+#include "graph_helpers.h"
 
 #include <CGAL/Mesh_gradation.h>
 
@@ -45,76 +46,12 @@ using tensor_helpers::pi;
 using tensor_helpers::random_rotation;
 using tensor_helpers::rotation_2;
 using tensor_helpers::metric_from;
-
-// A graph of our own numbering (vecS adjacency_list) copied from any edge list.
-struct Indexed_graph
-{
-  Graph g;
-  template <class Pairs>
-  Indexed_graph(std::size_t n, const Pairs& edges) : g(n)
-  {
-    for(const auto& e : edges)
-      boost::add_edge(e.first, e.second, g);
-  }
-};
-
-template <class Metric>
-auto vector_map(std::vector<Metric>& v, const Graph& g)
-{
-  return boost::make_iterator_property_map(v.begin(), get(boost::vertex_index, g));
-}
-
-template <class Point>
-auto point_map(const std::vector<Point>& v, const Graph& g)
-{
-  return boost::make_iterator_property_map(v.begin(), get(boost::vertex_index, g));
-}
-
-// Never coarser: along every direction v, v^T M_out v >= v^T M_in v, relative.
-template <class Metric>
-double worst_coarsening(const Metric& in, const Metric& out)
-{
-  Eigen::SelfAdjointEigenSolver<Metric> s(in);
-  const Metric root_inv = s.eigenvectors() * s.eigenvalues().cwiseSqrt().cwiseInverse().asDiagonal() *
-                          s.eigenvectors().transpose();
-  const Metric S = root_inv * (out - in) * root_inv;
-  return Eigen::SelfAdjointEigenSolver<Metric>((S + S.transpose()) / 2, Eigen::EigenvaluesOnly).eigenvalues()[0];
-}
-
-struct Delaunay_3_case
-{
-  std::vector<Point_3> points;
-  std::vector<std::pair<std::size_t, std::size_t> > edges;
-};
-
-Delaunay_3_case random_delaunay_3(int n, unsigned seed)
-{
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0, 1);
-  Delaunay_3_case c;
-  std::vector<Point_3> pts;
-  for(int i = 0; i < n; ++i)
-    pts.emplace_back(u(rng), u(rng), u(rng));
-  CGAL::Delaunay_triangulation_3<K> dt(pts.begin(), pts.end());
-  std::map<CGAL::Delaunay_triangulation_3<K>::Vertex_handle, std::size_t> number;
-  for(auto v : dt.finite_vertex_handles()) {
-    number[v] = c.points.size();
-    c.points.push_back(v->point());
-  }
-  for(const auto& e : dt.finite_edges())
-    c.edges.emplace_back(number[e.first->vertex(e.second)], number[e.first->vertex(e.third)]);
-  return c;
-}
-
-// Random axis-aligned sizes: mostly coarse, a few small sources.
-Eigen::Vector3d random_sizes(std::mt19937& rng)
-{
-  std::uniform_real_distribution<double> u(0, 1);
-  Eigen::Vector3d h;
-  for(int i = 0; i < 3; ++i)
-    h[i] = u(rng) < 0.08 ? 0.003 + 0.01 * u(rng) : 0.1 + 0.4 * u(rng);
-  return h;
-}
+using tensor_helpers::random_sizes;
+using graph_helpers::Indexed_graph;
+using graph_helpers::point_map;
+using graph_helpers::random_delaunay_3;
+using graph_helpers::vector_map;
+using graph_helpers::worst_coarsening;
 
 } // namespace
 

@@ -23,6 +23,7 @@ namespace {
 using tensor_helpers::pi;
 using tensor_helpers::random_rotation;
 using tensor_helpers::rotation_2;
+using tensor_helpers::metric_from;
 
 
 } // namespace
@@ -189,7 +190,7 @@ TEST_CASE("blending (eq. 10) gives orthonormal frames; figure 6 turns by 2.93 de
   CHECK(std::abs(degrees - 2.93) < 0.005);
 }
 
-TEST_CASE("intersection: hand case, and >= both inputs over six orders of magnitude")
+TEST_CASE("intersection: hand case, and >= both inputs over 6 and 12 orders of magnitude; is_finer_somewhere")
 {
   const K2 k2;
   const Eigen::Matrix2d A = Eigen::Vector2d(1, 4).asDiagonal(), B = Eigen::Vector2d(4, 1).asDiagonal();
@@ -199,35 +200,48 @@ TEST_CASE("intersection: hand case, and >= both inputs over six orders of magnit
   const Eigen::Matrix2d A2 = Eigen::Vector2d(1, 0.25).asDiagonal();
   const Eigen::Matrix2d R = rotation_2(90);
   CHECK((k2.intersect(A2, R * A2 * R.transpose()) - Eigen::Matrix2d::Identity()).norm() < 1e-14);
+  // Random rotated pairs with eigenvalues spread over 6 and over 12 orders of
+  // magnitude. The unit ball of the intersection must lie in both unit balls:
+  // the smallest generalized eigenvalue of (I, M_i) is >= 1, measured in long
+  // double from the stored matrices (precision about 5e-20 times the spread).
+  // Before the two passes, the wide type and the margin, the single pass in
+  // double fell short by 2.2e-10 and 2.4e-2.
   const K3 k;
+  typedef Eigen::Matrix<long double, 3, 3> Wide;
+  const auto shortfall = [](const Eigen::Matrix3d& I, const Eigen::Matrix3d& X) {
+    Eigen::SelfAdjointEigenSolver<Wide> s(X.cast<long double>());
+    const Wide root_inv = s.eigenvectors() * s.eigenvalues().cwiseSqrt().cwiseInverse().asDiagonal() *
+                          s.eigenvectors().transpose();
+    const Wide C = root_inv * I.cast<long double>() * root_inv;
+    return double(1 - Eigen::SelfAdjointEigenSolver<Wide>((C + C.transpose()) / 2).eigenvalues()[0]);
+  };
   std::mt19937 rng(3);
-  std::uniform_real_distribution<double> exponent(-3, 3);
-  std::normal_distribution<double> g;
-  double worst = 0;
-  for(int t = 0; t < 1000; ++t) {
-    Eigen::Matrix3d M[2];
-    for(auto& X : M) {
-      const Eigen::Matrix3d Q = random_rotation(rng);
-      X = Q * Eigen::Vector3d(std::pow(10., exponent(rng)), std::pow(10., exponent(rng)),
-                              std::pow(10., exponent(rng))).asDiagonal() * Q.transpose();
-      X = (X + X.transpose()) / 2;
-    }
-    const Eigen::Matrix3d I = k.intersect(M[0], M[1]);
-    // The unit ball of the intersection lies in both unit balls: along every
-    // direction v, v^T I v >= v^T M_i v (relative to v^T M_i v): the inputs'
-    // principal directions and random ones.
-    for(const auto& X : M) {
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> s(X);
-      for(int i = 0; i < 23; ++i) {
-        const Eigen::Vector3d v = i < 3 ? Eigen::Vector3d(s.eigenvectors().col(i))
-                                        : Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
-        worst = std::min(worst, v.dot(I * v) / v.dot(X * v) - 1);
+  for(double orders : {6., 12.}) {
+    std::uniform_real_distribution<double> exponent(-orders / 2, orders / 2);
+    double worst = 0;
+    for(int t = 0; t < 2000; ++t) {
+      Eigen::Matrix3d M[2];
+      for(auto& X : M) {
+        const Eigen::Matrix3d Q = random_rotation(rng);
+        X = Q * Eigen::Vector3d(std::pow(10., exponent(rng)), std::pow(10., exponent(rng)),
+                                std::pow(10., exponent(rng))).asDiagonal() * Q.transpose();
+        X = (X + X.transpose()) / 2;
       }
+      const Eigen::Matrix3d I = k.intersect(M[0], M[1]);
+      worst = std::max({worst, shortfall(I, M[0]), shortfall(I, M[1])});
+      // The test laws use agrees: neither input is finer than the result.
+      CHECK(!k.is_finer_somewhere(k.decompose(M[0]), k.decompose(I), 1e-12));
+      CHECK(!k.is_finer_somewhere(k.decompose(M[1]), k.decompose(I), 1e-12));
     }
+    std::cout << "  " << orders << " orders: largest shortfall " << worst << "\n";
+    CHECK(worst < (orders == 6 ? 1e-12 : 1e-7));
   }
-  // Measured: -4e-12 here; over twelve orders of magnitude it reaches -2.5e-6
-  // (a known weakness of intersections, to be hardened).
-  CHECK(worst > -1e-10);
+  // is_finer_somewhere sees a real change: 1e-9 finer along one direction.
+  const Eigen::Matrix3d Q = random_rotation(rng);
+  const auto base = k.decompose(metric_from<3>(Q, Eigen::Vector3d(1, 0.1, 0.01)));
+  CHECK(!k.is_finer_somewhere(base, base, 1e-12));
+  CHECK(k.is_finer_somewhere(k.decompose(metric_from<3>(Q, Eigen::Vector3d(1, 0.1 * (1 - 1e-9), 0.01))), base, 1e-12));
+  CHECK(!k.is_finer_somewhere(k.decompose(metric_from<3>(Q, Eigen::Vector3d(1, 0.1 * (1 - 1e-9), 0.01))), base, 1e-8));
 }
 
 TEST_CASE("log-Euclidean interpolation: the midpoint of diagonal metrics is the geometric mean")

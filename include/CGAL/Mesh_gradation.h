@@ -13,6 +13,7 @@
 #include <CGAL/Mesh_gradation/Gradation_visitor_base.h>
 #include <CGAL/Mesh_gradation/Invalid_input_error.h>
 #include <CGAL/Mesh_gradation/Isotropic_gradation_law.h>
+#include <CGAL/Mesh_gradation/Metric_intersection_gradation_law.h>
 #include <CGAL/Mesh_gradation/Seed_gradation_law.h>
 #include <CGAL/Mesh_gradation/Triangulation_3_graph_traits.h>
 #include <CGAL/Mesh_gradation/grade_metric_field.h>

@@ -9,6 +9,8 @@
 #ifndef CGAL_MESH_GRADATION_EIGEN_METRIC_KERNEL_H
 #define CGAL_MESH_GRADATION_EIGEN_METRIC_KERNEL_H
 
+#include <CGAL/Mesh_gradation/internal/metric_intersection.h>
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -300,28 +302,49 @@ public:
 
   // ---------------------------------------------------------------- whole metrics
 
-  /// Intersection by simultaneous reduction, in the symmetric form
-  /// A^1/2 Q max(1, L) Q^T A^1/2 with A^-1/2 B A^-1/2 = Q L Q^T: the result is
-  /// >= A and >= B (Loewner order), a minimal such bound (no least upper bound exists).
+  /// Intersection by simultaneous reduction: a minimal upper bound of A and B
+  /// in the Loewner order (no least one exists), in the symmetric form
+  /// A^1/2 Q max(1, L) Q^T A^1/2 with A^-1/2 B A^-1/2 = Q L Q^T. Conservative in
+  /// floating point: the result is >= A and >= B along every direction also
+  /// for eigenvalues spread over twelve orders of magnitude (relative shortfall
+  /// below 1e-7 there; see internal/metric_intersection.h for how and at what cost).
   Metric intersect(const Metric& A, const Metric& B) const
   {
-    Eigen::SelfAdjointEigenSolver<Metric> a(A);
-    Vector sizes;
-    for(int i = 0; i < D; ++i)
-      sizes[i] = FT(1) / std::sqrt(a.eigenvalues()[i]);
-    return intersect(a.eigenvectors(), sizes, B);
+    return internal::conservative_intersection(A, B);
   }
 
-  /// The same with A given by its spectral form, A = E diag(1/h_i^2) E^T,
-  /// which saves a decomposition when A was just composed.
+  /// The same with A given by its spectral form, A = E diag(1/h_i^2) E^T.
   Metric intersect(const Frame& E, const Vector& sizes, const Metric& B) const
   {
-    const Metric A_half = E * sizes.cwiseInverse().asDiagonal() * E.transpose();
-    const Metric A_minus_half = E * sizes.asDiagonal() * E.transpose();
-    Eigen::SelfAdjointEigenSolver<Metric> c(symmetrized(A_minus_half * B * A_minus_half));
-    const Vector grown = c.eigenvalues().cwiseMax(FT(1));
-    const Metric R = A_half * c.eigenvectors() * grown.asDiagonal() * c.eigenvectors().transpose() * A_half;
-    return symmetrized(R);
+    return internal::conservative_intersection(compose(E, sizes), B);
+  }
+
+  /// Whether B is finer than A along some direction by more than the
+  /// relative size `tolerance`, beyond what rounding can decide: the largest
+  /// eigenvalue of A^-1/2 B A^-1/2 exceeds (1 + tolerance)^2 by more than a
+  /// rounding bound, which grows with the spreads of A and B and with
+  /// lambda_max(B) / lambda_min(A), and covers the shortfall that intersect()
+  /// can leave. Laws use it so that a field they have graded is an exact fixed
+  /// point: no change is ever made on rounding noise.
+  bool is_finer_somewhere(const Spectral_form& B, const Spectral_form& A, FT tolerance) const
+  {
+    // A^-1/2 B A^-1/2 = W W^T with W = A^-1/2 E_B diag(1/h_B): no cancellation in forming it.
+    const Frame W = A.frame * A.sizes.asDiagonal() * A.frame.transpose() * B.frame *
+                    B.sizes.cwiseInverse().asDiagonal();
+    Eigen::SelfAdjointEigenSolver<Metric> c(Metric(W * W.transpose()), Eigen::EigenvaluesOnly);
+    const auto spread = [](const Spectral_form& s) { // lambda_max / lambda_min
+      const FT r = s.sizes[0] / s.sizes[D - 1];
+      return r * r;
+    };
+    const auto ratio = [](FT larger_size, FT smaller_size) { // lambda_max(X) / lambda_min(Y)
+      const FT r = larger_size / smaller_size;
+      return r * r;
+    };
+    const FT eps = std::numeric_limits<FT>::epsilon();
+    const FT wide_eps = FT(std::numeric_limits<internal::Intersection_number_type<FT> >::epsilon());
+    const FT rounding = 32 * D * (eps * (spread(A) + ratio(A.sizes[0], B.sizes[D - 1])) +
+                                  wide_eps * (spread(B) + ratio(B.sizes[0], A.sizes[D - 1])));
+    return c.eigenvalues()[D - 1] > (1 + tolerance) * (1 + tolerance) + rounding;
   }
 
   /// Matrix logarithm and exponential of symmetric matrices, via the spectrum.

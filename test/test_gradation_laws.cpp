@@ -1,0 +1,222 @@
+// Copyright (c) 2026 The Mesh_gradation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The span-and-intersect laws (physical, metric and mixed space) through the
+// same traversal: their closed forms on a 1D chain, the per-axis scalar oracle,
+// the invariants on random ellipsoids; local regrading; required sizes.
+
+#include "graph_helpers.h"
+#include "tensor_helpers.h"
+#include "test_harness.h"
+
+#include <CGAL/Mesh_gradation.h>
+
+#include <cmath>
+#include <vector>
+
+namespace MG = CGAL::Mesh_gradation;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_2 Point_2;
+typedef K::Point_3 Point_3;
+typedef MG::Eigen_metric_kernel<double, 2> K2;
+typedef MG::Eigen_metric_kernel<double, 3> K3;
+using graph_helpers::Graph;
+using graph_helpers::Indexed_graph;
+using graph_helpers::point_map;
+using graph_helpers::random_delaunay_3;
+using graph_helpers::vector_map;
+using graph_helpers::worst_coarsening;
+using tensor_helpers::metric_from;
+using tensor_helpers::random_rotation;
+using tensor_helpers::random_sizes;
+
+namespace {
+
+// Points x_k = k * spacing on the x axis, edges (k, k+1).
+struct Chain
+{
+  std::vector<Point_2> points;
+  Graph g;
+  Chain(int n, double spacing) : g(std::size_t(n))
+  {
+    for(int k = 0; k < n; ++k)
+      points.emplace_back(k * spacing, 0);
+    for(int k = 0; k + 1 < n; ++k)
+      boost::add_edge(std::size_t(k), std::size_t(k + 1), g);
+  }
+};
+
+Eigen::Matrix2d diagonal_2(double hx, double hy) { return Eigen::Vector2d(1 / (hx * hx), 1 / (hy * hy)).asDiagonal(); }
+double size_x(const Eigen::Matrix2d& M) { return 1 / std::sqrt(M(0, 0)); }
+double size_y(const Eigen::Matrix2d& M) { return 1 / std::sqrt(M(1, 1)); }
+
+// A source (0.01, 0.05) at x = 0 on a chain of spacing 0.01, isotropic size 1 elsewhere.
+std::vector<Eigen::Matrix2d> chain_field(int n)
+{
+  std::vector<Eigen::Matrix2d> M(std::size_t(n), diagonal_2(1, 1));
+  M[0] = diagonal_2(0.01, 0.05);
+  return M;
+}
+
+} // namespace
+
+TEST_CASE("metric-space law on a 1D chain: h_x grows by L ln(gamma0), the aspect ratio is kept exactly")
+{
+  const int n = 40;
+  const double L = 0.01, beta = std::log(2.);
+  const Chain chain(n, L);
+  std::vector<Eigen::Matrix2d> M = chain_field(n);
+  const auto r = MG::grade_metric_field(chain.g, vector_map(M, chain.g),
+    MG::parameters::vertex_point_map(point_map(chain.points, chain.g)).gradation_ratio(2.)
+      .gradation_law(MG::Metric_space_gradation_law<K2>()));
+  CHECK(r.converged);
+  std::size_t kept = 0, bad = 0;
+  for(int k = 0; k < n; ++k) {
+    const double hx = 0.01 + k * L * beta; // the x sizes never reach the background's 1
+    bad += std::abs(size_x(M[std::size_t(k)]) - hx) > 1e-12 * hx;
+    bad += std::abs(M[std::size_t(k)](0, 1)) > 0;
+    if(5 * hx < 1) { // below the background: the aspect ratio 5 is kept
+      bad += std::abs(size_y(M[std::size_t(k)]) / size_x(M[std::size_t(k)]) - 5) > 1e-12;
+      ++kept;
+    } else {
+      bad += std::abs(size_y(M[std::size_t(k)]) - 1) > 1e-14;
+    }
+  }
+  CHECK(bad == 0);
+  CHECK(kept == 28);
+}
+
+TEST_CASE("mixed law on a 1D chain: along the edge h_x + L ln(gamma0), across it the weighted product")
+{
+  const int n = 40;
+  const double L = 0.01, beta = std::log(2.), t = 0.125;
+  const Chain chain(n, L);
+  std::vector<Eigen::Matrix2d> M = chain_field(n);
+  MG::grade_metric_field(chain.g, vector_map(M, chain.g),
+    MG::parameters::vertex_point_map(point_map(chain.points, chain.g)).gradation_ratio(2.)
+      .gradation_law(MG::Mixed_space_gradation_law<K2>(t)));
+  // ell = L / h_x along the chain, so g_x = 1 + L beta / h_x for every t, and
+  // g_y = (1 + L beta / h_y)^t (1 + L beta / h_x)^(1 - t).
+  double hx = 0.01, hy = 0.05;
+  std::size_t bad = 0;
+  for(int k = 0; k < n; ++k) {
+    bad += std::abs(size_x(M[std::size_t(k)]) - hx) > 1e-12 * hx;
+    bad += std::abs(size_y(M[std::size_t(k)]) - std::min(hy, 1.)) > 1e-12 * hy;
+    const double next_hy = hy * std::pow(1 + L * beta / hy, t) * std::pow(1 + L * beta / hx, 1 - t);
+    hx += L * beta;
+    hy = next_hy;
+  }
+  CHECK(bad == 0);
+  // The physical weight must lie in [0, 1].
+  CHECK_THROWS(MG::Mixed_space_gradation_law<K2>(1.5), std::invalid_argument);
+  CHECK_THROWS(MG::Mixed_space_gradation_law<K2>(std::nan("")), std::invalid_argument);
+}
+
+TEST_CASE("physical-space law on axis-aligned fields equals three scalar gradations (3D Delaunay)")
+{
+  std::mt19937 rng(21);
+  const auto dt = random_delaunay_3(600, 5);
+  Indexed_graph ig(dt.points.size(), dt.edges);
+  std::vector<Eigen::Vector3d> h0;
+  for(std::size_t i = 0; i < dt.points.size(); ++i)
+    h0.push_back(random_sizes(rng));
+  for(double gamma0 : {1.3, 2.0}) {
+    std::vector<Eigen::Matrix3d> M;
+    for(const auto& h : h0)
+      M.push_back(metric_from<3>(Eigen::Matrix3d::Identity(), h));
+    const auto np = MG::parameters::vertex_point_map(point_map(dt.points, ig.g)).gradation_ratio(gamma0);
+    const auto r = MG::grade_metric_field(ig.g, vector_map(M, ig.g),
+                                          np.gradation_law(MG::Physical_space_gradation_law<K3>()));
+    CHECK(r.converged && r.modified_vertices > 100);
+    for(int axis = 0; axis < 3; ++axis) {
+      std::vector<double> h(h0.size());
+      for(std::size_t i = 0; i < h.size(); ++i)
+        h[i] = h0[i][axis];
+      MG::grade_size_field(ig.g, vector_map(h, ig.g), np);
+      std::size_t bad = 0;
+      for(std::size_t i = 0; i < h.size(); ++i)
+        bad += std::abs(1 / std::sqrt(M[i](axis, axis)) - h[i]) > 1e-12 * h[i] ||
+               std::abs(M[i](axis, (axis + 1) % 3)) > 1e-15 * M[i].norm();
+      CHECK(bad == 0);
+    }
+  }
+}
+
+TEST_CASE("every law on random ellipsoids: converged, never coarser, gamma0 bound, idempotent, rotation")
+{
+  std::mt19937 rng(22);
+  std::uniform_real_distribution<double> u(0, 1);
+  const auto dt = random_delaunay_3(500, 6);
+  Indexed_graph ig(dt.points.size(), dt.edges);
+  std::vector<Eigen::Matrix3d> M0;
+  for(std::size_t i = 0; i < dt.points.size(); ++i) {
+    const double h = 0.02 + 0.2 * u(rng);
+    M0.push_back(metric_from<3>(random_rotation(rng), Eigen::Vector3d(h, h * (1 + 4 * u(rng)), h * (1 + 20 * u(rng)))));
+  }
+  const Eigen::Matrix3d Q = random_rotation(rng);
+  std::vector<Point_3> rotated_points;
+  for(const Point_3& p : dt.points) {
+    const Eigen::Vector3d x = Q * Eigen::Vector3d(p.x(), p.y(), p.z());
+    rotated_points.emplace_back(x[0], x[1], x[2]);
+  }
+  const K3 k;
+  const double gamma0 = 1.4;
+  for(double t : {1., 0., 0.125}) {
+    const MG::Metric_intersection_gradation_law<K3> law(t);
+    const auto np = MG::parameters::vertex_point_map(point_map(dt.points, ig.g)).gradation_ratio(gamma0).gradation_law(law);
+    std::vector<Eigen::Matrix3d> M = M0;
+    const auto r = MG::grade_metric_field(ig.g, vector_map(M, ig.g), np);
+    CHECK(r.converged && r.modified_vertices > 200);
+    std::cout << "  t = " << t << ": " << double(r.edge_visits) / double(r.number_of_edges) << " visits per edge, "
+              << r.modified_vertices << " of " << r.number_of_vertices << " vertices modified\n";
+    double worst = 0;
+    for(std::size_t i = 0; i < M.size(); ++i)
+      worst = std::min(worst, worst_coarsening(M0[i], M[i]));
+    CHECK(worst > -1e-12);
+    // The law's own bound holds on every edge, both ways: the span of one end
+    // is nowhere finer than the other end (to 1e-9).
+    std::size_t violated = 0;
+    for(const auto& e : dt.edges) {
+      const Eigen::Vector3d x(dt.points[e.second].x() - dt.points[e.first].x(),
+                              dt.points[e.second].y() - dt.points[e.first].y(),
+                              dt.points[e.second].z() - dt.points[e.first].z());
+      const auto sp = k.decompose(M[e.first]), sq = k.decompose(M[e.second]);
+      violated += k.is_finer_somewhere(law.span(sp, x, x.norm(), std::log(gamma0)), sq, 1e-9);
+      violated += k.is_finer_somewhere(law.span(sq, x, x.norm(), std::log(gamma0)), sp, 1e-9);
+    }
+    CHECK(violated == 0);
+    std::vector<Eigen::Matrix3d> again = M;
+    CHECK(MG::grade_metric_field(ig.g, vector_map(again, ig.g), np).modified_vertices == 0);
+    CHECK(again == M);
+    std::vector<Eigen::Matrix3d> rotated;
+    for(const auto& X : M0)
+      rotated.push_back(Q * X * Q.transpose());
+    MG::grade_metric_field(ig.g, vector_map(rotated, ig.g),
+      MG::parameters::vertex_point_map(point_map(rotated_points, ig.g)).gradation_ratio(gamma0).gradation_law(law));
+    std::size_t differ = 0;
+    for(std::size_t i = 0; i < M.size(); ++i)
+      differ += (rotated[i] - Q * M[i] * Q.transpose()).norm() > 1e-8 * M[i].norm();
+    CHECK(differ == 0);
+  }
+}
+
+TEST_CASE("intersection laws keep frozen vertices and let them act as sources")
+{
+  const int n = 20;
+  const Chain chain(n, 0.01);
+  std::vector<Eigen::Matrix2d> M = chain_field(n);
+  M[5] = diagonal_2(2, 2); // frozen and coarse: kept, and nothing passes through it
+  std::vector<unsigned char> frozen(std::size_t(n), 0);
+  frozen[5] = 1;
+  const auto before = M;
+  MG::grade_metric_field(chain.g, vector_map(M, chain.g),
+    MG::parameters::vertex_point_map(point_map(chain.points, chain.g)).gradation_ratio(2.)
+      .vertex_is_frozen_map(vector_map(frozen, chain.g)).gradation_law(MG::Physical_space_gradation_law<K2>()));
+  CHECK(M[5] == before[5]);
+  CHECK(std::abs(size_x(M[4]) - (0.01 + 4 * 0.01 * std::log(2.))) < 1e-14);
+  // Beyond the frozen vertex the field only feels the frozen one's own size 2:
+  // the background size 1 stays.
+  CHECK(size_x(M[6]) == 1 && size_y(M[6]) == 1);
+}
+
+TEST_MAIN()
