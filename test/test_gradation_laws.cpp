@@ -219,4 +219,152 @@ TEST_CASE("intersection laws keep frozen vertices and let them act as sources")
   CHECK(size_x(M[6]) == 1 && size_y(M[6]) == 1);
 }
 
+// ---------------------------------------------------------------- local regrading
+
+TEST_CASE("local regrading: sizes equal a full regrading bit for bit, at a fraction of the visits")
+{
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(0, 1);
+  const auto dt = random_delaunay_3(3000, 7);
+  Indexed_graph ig(dt.points.size(), dt.edges);
+  const auto np = MG::parameters::vertex_point_map(point_map(dt.points, ig.g)).gradation_ratio(1.3);
+  std::vector<double> h(dt.points.size());
+  for(double& x : h)
+    x = u(rng) < 0.02 ? 0.002 : 0.05 + u(rng);
+  MG::grade_size_field(ig.g, vector_map(h, ig.g), np);
+  // Change 30 vertices: 15 finer, 15 coarser (their neighbours must bring those back).
+  std::vector<std::size_t> changed;
+  for(int i = 0; i < 30; ++i) {
+    const std::size_t v = std::size_t(u(rng) * double(h.size()));
+    h[v] *= i % 2 ? 0.05 : 20.;
+    changed.push_back(v);
+  }
+  std::vector<double> full = h, local = h;
+  const auto rf = MG::grade_size_field(ig.g, vector_map(full, ig.g), np);
+  const auto rl = MG::grade_size_field(ig.g, vector_map(local, ig.g), np.changed_vertices(changed));
+  CHECK(local == full);
+  CHECK(rl.modified_vertices == rf.modified_vertices && rl.modified_vertices >= 15);
+  std::cout << "  sizes: " << rl.edge_visits << " arc visits locally, " << rf.edge_visits << " in full\n";
+  CHECK(rl.edge_visits * 2 < rf.edge_visits);
+  // A descriptor that is not a vertex is named.
+  CHECK_THROWS(MG::grade_size_field(ig.g, vector_map(local, ig.g), np.changed_vertices(std::vector<std::size_t>{h.size() + 3})),
+               MG::Invalid_input_error);
+}
+
+TEST_CASE("local regrading of tensors: axis-aligned exactly as a full regrading; ellipsoids keep the invariants")
+{
+  std::mt19937 rng(24);
+  std::uniform_real_distribution<double> u(0, 1);
+  const auto dt = random_delaunay_3(2000, 8);
+  Indexed_graph ig(dt.points.size(), dt.edges);
+  const double gamma0 = 1.5;
+  const auto np = MG::parameters::vertex_point_map(point_map(dt.points, ig.g)).gradation_ratio(gamma0);
+  for(int field = 0; field < 2; ++field) {
+    const bool axis_aligned = field == 0;
+    std::vector<Eigen::Matrix3d> M;
+    for(std::size_t i = 0; i < dt.points.size(); ++i) {
+      const double h = 0.02 + 0.2 * u(rng);
+      M.push_back(axis_aligned ? metric_from<3>(Eigen::Matrix3d::Identity(), random_sizes(rng))
+                               : metric_from<3>(random_rotation(rng), Eigen::Vector3d(h, h * (1 + 4 * u(rng)), h * (1 + 20 * u(rng)))));
+    }
+    const MG::Physical_space_gradation_law<K3> physical;
+    const auto law_np = np.gradation_law(physical);
+    // Axis-aligned: the default (seed) law; ellipsoids: the physical-space law.
+    const auto grade = [&](std::vector<Eigen::Matrix3d>& X, const std::vector<std::size_t>* changed) {
+      if(axis_aligned)
+        return changed ? MG::grade_metric_field(ig.g, vector_map(X, ig.g), np.changed_vertices(*changed))
+                       : MG::grade_metric_field(ig.g, vector_map(X, ig.g), np);
+      return changed ? MG::grade_metric_field(ig.g, vector_map(X, ig.g), law_np.changed_vertices(*changed))
+                     : MG::grade_metric_field(ig.g, vector_map(X, ig.g), law_np);
+    };
+    grade(M, nullptr);
+    std::vector<std::size_t> changed;
+    for(int i = 0; i < 20; ++i) {
+      const std::size_t v = std::size_t(u(rng) * double(M.size()));
+      M[v] *= i % 2 ? 100. : 0.01; // 10x finer or 10x coarser
+      changed.push_back(v);
+    }
+    std::vector<Eigen::Matrix3d> full = M, local = M;
+    const auto rf = grade(full, nullptr);
+    const auto rl = grade(local, &changed);
+    CHECK(rl.converged && rl.modified_vertices >= 10);
+    std::cout << "  " << (axis_aligned ? "axis-aligned, seed law" : "ellipsoids, physical law") << ": "
+              << rl.edge_visits << " edge visits locally, " << rf.edge_visits << " in full\n";
+    CHECK(rl.edge_visits * 2 < rf.edge_visits);
+    double differ = 0, worst = 0;
+    for(std::size_t i = 0; i < M.size(); ++i) {
+      differ = std::max(differ, (local[i] - full[i]).norm() / full[i].norm());
+      worst = std::min(worst, worst_coarsening(M[i], local[i]));
+    }
+    std::cout << "    largest relative difference from the full regrading: " << differ << "\n";
+    if(axis_aligned)
+      CHECK(differ < 1e-12);
+    CHECK(worst > -1e-12);
+    // Nothing left to do: a full grading of the local result changes nothing.
+    std::vector<Eigen::Matrix3d> again = local;
+    CHECK(grade(again, nullptr).modified_vertices == 0);
+  }
+}
+
+// ---------------------------------------------------------------- required sizes
+
+TEST_CASE("frozen sizes propagating both ways (frozen_vertex_gradation_ratio): 1D chain closed form")
+{
+  const int n = 30;
+  const double L = 0.1;
+  const Chain chain(n, L);
+  std::vector<double> h0(std::size_t(n), 0.01);
+  std::vector<unsigned char> frozen(std::size_t(n), 0);
+  h0[0] = 1;      // a large required size: its neighbours are enlarged
+  frozen[0] = 1;
+  h0[20] = 0.02;  // a small required size with a slower ratio than gamma0: its neighbours shrink
+  frozen[20] = 1;
+  for(int k = 21; k < n; ++k)
+    h0[std::size_t(k)] = 0.5;
+  const double gamma0 = 1.5, gamma_f = 1.2;
+  std::vector<double> h = h0;
+  const auto np = MG::parameters::vertex_point_map(point_map(chain.points, chain.g))
+                    .vertex_is_frozen_map(vector_map(frozen, chain.g)).gradation_ratio(gamma0);
+  MG::grade_size_field(chain.g, vector_map(h, chain.g), np.frozen_vertex_gradation_ratio(gamma_f));
+  // The closed form: clamp into the frozen bounds (distances not through the
+  // other frozen vertex), then the Dijkstra closed form with gamma0.
+  const double bf = std::log(gamma_f), b0 = std::log(gamma0);
+  std::vector<double> clamped = h0;
+  for(int k = 1; k < n; ++k) {
+    if(k == 20)
+      continue;
+    double lower = -1, upper = 1e300;
+    if(k < 20) {
+      lower = std::max(lower, 1 - bf * L * k);
+      upper = std::min(upper, 1 + bf * L * k);
+    }
+    lower = std::max(lower, 0.02 - bf * L * std::abs(k - 20));
+    upper = std::min(upper, 0.02 + bf * L * std::abs(k - 20));
+    clamped[std::size_t(k)] = std::min(std::max(h0[std::size_t(k)], lower), upper);
+  }
+  const auto blocked = [](int j, int k) { // a frozen vertex strictly between j and k
+    return (std::min(j, k) < 20 && 20 < std::max(j, k)) || (std::min(j, k) < 0 && 0 < std::max(j, k));
+  };
+  std::size_t bad = 0, enlarged = 0;
+  for(int k = 0; k < n; ++k) {
+    double expected = clamped[std::size_t(k)];
+    if(k != 0 && k != 20) // frozen vertices keep their sizes
+      for(int j = 0; j < n; ++j)
+        if(!blocked(j, k))
+          expected = std::min(expected, clamped[std::size_t(j)] + b0 * L * std::abs(k - j));
+    bad += std::abs(h[std::size_t(k)] - expected) > 1e-12;
+    enlarged += h[std::size_t(k)] > h0[std::size_t(k)];
+  }
+  CHECK(bad == 0);
+  CHECK(enlarged >= 10);
+  CHECK(h[0] == 1 && h[20] == 0.02);
+  // Without the parameter nothing is enlarged.
+  std::vector<double> one_sided = h0;
+  MG::grade_size_field(chain.g, vector_map(one_sided, chain.g), np);
+  for(int k = 0; k < n; ++k)
+    CHECK(one_sided[std::size_t(k)] <= h0[std::size_t(k)]);
+  CHECK_THROWS(MG::grade_size_field(chain.g, vector_map(h, chain.g), np.frozen_vertex_gradation_ratio(1.)),
+               MG::Invalid_input_error);
+}
+
 TEST_MAIN()

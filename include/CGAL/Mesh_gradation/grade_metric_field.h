@@ -56,6 +56,12 @@ order reflects its history of insertions and removals.
     coarsen a vertex in some direction and need not terminate (then the visit cap stops it).
   - `maximum_edge_visits(n)`: cap on edge visits; default max(10^6, 1000 x edges). When it is
     reached the run stops and `converged` is `false` (the partial result is still written).
+  - `changed_vertices(range)`: local regrading (the seed's footnote 2): the vertices whose
+    tensors changed since the field was graded, with the same law and parameters. Only
+    their edges start in the queue (in canonical order); what their changes imply then
+    propagates as usual. Isotropic and axis-aligned fields, whose fixed point is unique,
+    get exactly the result of a full grading; for other tensors, whose result depends on
+    the order, the result meets the same invariants but may differ slightly from it.
   - `visitor(v)`: a `Gradation_visitor_base`-like visitor.
   - `vertex_gradation_ratio_map`, `vertex_is_frozen_map`, `vertex_point_map`, `vertex_index_map`,
     `geom_traits`, `gradation_ratio` (default 1.5) as for `grade_size_field()`.
@@ -124,6 +130,9 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
     values.push_back(M == M.transpose() ? M : Kernel::symmetrized(M));
   }
   const std::vector<unsigned char> frozen = internal::frozen_flags(snapshot, np);
+  const std::vector<unsigned char> changed = internal::changed_flags(snapshot, np, function_name);
+  static_assert(parameters::is_default_parameter<NamedParameters, internal_np::frozen_vertex_gradation_ratio_t>::value,
+                "grade_metric_field: frozen_vertex_gradation_ratio is implemented for size fields only");
   std::vector<double> log_ratio;
   if constexpr(!parameters::is_default_parameter<NamedParameters,
                                                  internal_np::vertex_gradation_ratio_t>::value)
@@ -139,10 +148,10 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
   internal::Worklist_result run;
   if(log_ratio.empty())
     run = internal::run_worklist(snapshot.graph, edges, law, settings,
-                                 internal::Uniform_growth_rate{std::log(gamma0)}, frozen, values, cap, progress);
+                                 internal::Uniform_growth_rate{std::log(gamma0)}, frozen, changed, values, cap, progress);
   else
     run = internal::run_worklist(snapshot.graph, edges, law, settings,
-                                 internal::Vertex_growth_rate{&log_ratio}, frozen, values, cap, progress);
+                                 internal::Vertex_growth_rate{&log_ratio}, frozen, changed, values, cap, progress);
 
   Gradation_report report;
   report.converged = run.converged;

@@ -12,6 +12,7 @@
 #include <CGAL/Mesh_gradation/internal/common_parameters.h>
 #include <CGAL/Mesh_gradation/internal/error_messages.h>
 #include <CGAL/Mesh_gradation/internal/exact_size_gradation.h>
+#include <CGAL/Mesh_gradation/internal/frozen_size_bounds.h>
 #include <CGAL/Mesh_gradation/parameters.h>
 
 #include <CGAL/number_utils.h>
@@ -53,12 +54,23 @@ multi-source Dijkstra (each vertex settled once).
   - `vertex_index_map(map)`: vertex -> distinct integer in [0, n); only used to find
     vertices fast; default: the graph's own indices or handles.
   - `geom_traits(traits)`: computes edge lengths; default: the point's kernel.
+  - `changed_vertices(range)`: local regrading (the seed's footnote 2). The vertices
+    whose sizes changed since the field was graded, with the same parameters; only
+    their region is regraded, and the result equals a full grading of the current
+    field. If the rest of the field is not graded, it stays as it is.
+  - `frozen_vertex_gradation_ratio(gamma_f)`: required sizes that propagate both
+    ways (MMG's `-hgradreq`): before the gradation, every vertex at graph distance
+    `d` from a frozen vertex `f` is brought into [h_f - d ln(gamma_f), h_f + d ln(gamma_f)]
+    (the lower bound, where positive, may *enlarge* it); then the usual gradation runs.
+    Not through other frozen vertices. Cannot be combined with `changed_vertices`.
   - `visitor(v)`: a `Gradation_visitor_base`-like visitor (`on_started`, `on_vertex_modified`
     with the sizes before and after, `on_progress` once at the end, `on_finished`).
 
-\returns a `Gradation_report` (always `converged`; two `edge_visits` per edge).
+\returns a `Gradation_report` (always `converged`; two `edge_visits` per edge, fewer
+         with `changed_vertices`).
 \throws Invalid_input_error for gamma0 or a vertex ratio that is not finite and > 1,
-        a size that is not finite and > 0, a non-finite point, inconsistent vertex indices.
+        a size that is not finite and > 0, a non-finite point, inconsistent vertex indices,
+        a `changed_vertices` descriptor that is not a vertex of `g`.
         An empty graph is not an error: nothing to do.
 */
 template <class Graph, class SizeMap, class NamedParameters = parameters::Default_named_parameters>
@@ -88,6 +100,19 @@ Gradation_report grade_size_field(const Graph& g, SizeMap sizes,
   }
   const std::vector<double> input = h;
   const std::vector<unsigned char> frozen = internal::frozen_flags(snapshot, np);
+  std::vector<unsigned char> seeds = internal::changed_flags(snapshot, np, function_name);
+  internal::add_neighbours(snapshot.graph, seeds);
+  if constexpr(!parameters::is_default_parameter<NamedParameters,
+                                                 internal_np::frozen_vertex_gradation_ratio_t>::value) {
+    const double gamma_frozen = internal::checked_ratio(
+      parameters::get_parameter(np, internal_np::frozen_vertex_gradation_ratio), "frozen_vertex_gradation_ratio",
+      function_name);
+    if(!seeds.empty())
+      throw Invalid_input_error(std::string(function_name) +
+                                  ": frozen_vertex_gradation_ratio and changed_vertices cannot be combined",
+                                "frozen_vertex_gradation_ratio");
+    internal::bound_by_frozen_sizes(snapshot.graph, frozen, std::log(gamma_frozen), h);
+  }
 
   Gradation_report report;
   report.number_of_vertices = n;
@@ -98,15 +123,15 @@ Gradation_report grade_size_field(const Graph& g, SizeMap sizes,
     const std::vector<double> log_ratio = internal::checked_vertex_log_ratios(
       snapshot, parameters::get_parameter(np, internal_np::vertex_gradation_ratio), function_name);
     report.edge_visits = internal::grade_sizes_exactly(
-      snapshot.graph, internal::Vertex_growth_rate{&log_ratio}, frozen, h);
+      snapshot.graph, internal::Vertex_growth_rate{&log_ratio}, frozen, h, seeds);
   } else {
     report.edge_visits = internal::grade_sizes_exactly(
-      snapshot.graph, internal::Uniform_growth_rate{std::log(gamma0)}, frozen, h);
+      snapshot.graph, internal::Uniform_growth_rate{std::log(gamma0)}, frozen, h, seeds);
   }
 
-  // Commit: only now is the caller's map written, and only where a size shrank.
+  // Commit: only now is the caller's map written, and only where a size changed.
   for(std::size_t i = 0; i < n; ++i)
-    if(h[i] < input[i]) {
+    if(h[i] != input[i]) {
       put(sizes, snapshot.vertices[i], Size(h[i]));
       visitor.on_vertex_modified(snapshot.vertices[i], input[i], h[i]);
       ++report.modified_vertices;

@@ -38,6 +38,19 @@ struct Edge_graph
   std::size_t number_of_edges() const { return arc_target.size() / 2; }
 };
 
+/// Adds to `flags` (empty or one per vertex) the neighbours of every flagged vertex.
+template <int Dimension>
+void add_neighbours(const Edge_graph<Dimension>& g, std::vector<unsigned char>& flags)
+{
+  if(flags.empty())
+    return;
+  const std::vector<unsigned char> original = flags;
+  for(std::size_t u = 0; u < original.size(); ++u)
+    if(original[u])
+      for(std::size_t a = g.row_begin[u]; a < g.row_begin[u + 1]; ++a)
+        flags[g.arc_target[a]] = 1;
+}
+
 } // namespace internal
 } // namespace Mesh_gradation
 } // namespace CGAL

@@ -15,7 +15,10 @@
 
 #include <boost/property_map/property_map.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -36,17 +39,23 @@ Visitor& visitor_or(Visitor& visitor, Default&)
   return visitor;
 }
 
+/// A ratio parameter, checked: finite and > 1.
+inline double checked_ratio(double gamma, const char* parameter, const char* function_name)
+{
+  if(!(gamma > 1.) || !std::isfinite(gamma))
+    throw Invalid_input_error(std::string(function_name) + ": " + parameter + " is " + describe_value(gamma) +
+                                "; it must be finite and > 1",
+                              parameter);
+  return gamma;
+}
+
 /// The global ratio gamma0, checked: finite and > 1.
 template <class NamedParameters>
 double checked_gradation_ratio(const NamedParameters& np, const char* function_name)
 {
-  const double gamma0 = CGAL::parameters::choose_parameter(
-    CGAL::parameters::get_parameter(np, Mesh_gradation::internal_np::gradation_ratio), 1.5);
-  if(!(gamma0 > 1.) || !std::isfinite(gamma0))
-    throw Invalid_input_error(std::string(function_name) + ": gradation_ratio is " +
-                                describe_value(gamma0) + "; it must be finite and > 1",
-                              "gradation_ratio");
-  return gamma0;
+  return checked_ratio(CGAL::parameters::choose_parameter(
+                         CGAL::parameters::get_parameter(np, Mesh_gradation::internal_np::gradation_ratio), 1.5),
+                       "gradation_ratio", function_name);
 }
 
 /// ln(gamma) of each vertex from a vertex_gradation_ratio_map, checked.
@@ -82,6 +91,36 @@ std::vector<unsigned char> frozen_flags(const Snapshot& s, const NamedParameters
       frozen[i] = get(frozen_map, s.vertices[i]) ? 1 : 0;
   }
   return frozen;
+}
+
+/// One flag per vertex from a `changed_vertices` range (local regrading), or
+/// none. Descriptors are found by binary search among the sorted range
+/// (std::less), so the cost is O(n log k) for k changed vertices.
+template <class Snapshot, class NamedParameters>
+std::vector<unsigned char> changed_flags(const Snapshot& s, const NamedParameters& np, const char* function_name)
+{
+  std::vector<unsigned char> changed;
+  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters,
+                                                       Mesh_gradation::internal_np::changed_vertices_t>::value) {
+    typedef typename Snapshot::vertex_descriptor vertex_descriptor;
+    const auto& range = CGAL::parameters::get_parameter_reference(np, Mesh_gradation::internal_np::changed_vertices);
+    std::vector<vertex_descriptor> sorted(std::begin(range), std::end(range));
+    std::sort(sorted.begin(), sorted.end(), std::less<vertex_descriptor>());
+    sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+    changed.assign(s.number_of_vertices(), 0);
+    std::size_t found = 0;
+    for(std::size_t i = 0; i < changed.size(); ++i)
+      if(std::binary_search(sorted.begin(), sorted.end(), s.vertices[i], std::less<vertex_descriptor>())) {
+        changed[i] = 1;
+        ++found;
+      }
+    if(found != sorted.size())
+      throw Invalid_input_error(std::string(function_name) + ": changed_vertices holds " +
+                                  std::to_string(sorted.size() - found) +
+                                  " descriptor(s) that are not vertices of the graph",
+                                "changed_vertices");
+  }
+  return changed;
 }
 
 } // namespace internal

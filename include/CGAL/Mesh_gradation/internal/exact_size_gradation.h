@@ -232,11 +232,15 @@ private:
 };
 
 /// Grades `h` in place; `frozen` is empty or holds one flag per vertex.
-/// Sizes must be finite and >= 0, growth rates >= 0.
+/// Sizes must be finite and >= 0, growth rates >= 0. `seeds` empty: every
+/// vertex is a source; else only the flagged ones are, for a field that is
+/// graded except around them (local regrading: the work is then proportional
+/// to the region whose sizes shrink).
 /// Returns the number of arcs examined (each edge once from each end).
 template <int Dimension, class GrowthRate>
 std::size_t grade_sizes_exactly(const Edge_graph<Dimension>& graph, const GrowthRate& rate,
-                                const std::vector<unsigned char>& frozen, std::vector<double>& h)
+                                const std::vector<unsigned char>& frozen, std::vector<double>& h,
+                                const std::vector<unsigned char>& seeds = {})
 {
   typedef std::uint32_t Id;
   const std::size_t n = graph.number_of_vertices();
@@ -247,7 +251,8 @@ std::size_t grade_sizes_exactly(const Edge_graph<Dimension>& graph, const Growth
 
   Size_queue queue(h);
   for(std::size_t i = 0; i < n; ++i)
-    queue.push(Id(i));
+    if(seeds.empty() || seeds[i])
+      queue.push(Id(i));
 
   std::size_t visits = 0;
   Id u;

@@ -74,12 +74,15 @@ struct Worklist_result
 };
 
 /// Grades `values` in place with `law`. `rate(u, v)` gives ln(gamma0) of an
-/// edge; `frozen` is empty or one flag per vertex; `on_progress(visits, queued)`
-/// is called after every `edges` visits.
+/// edge; `frozen` is empty or one flag per vertex; `changed` is empty (every
+/// edge starts in the queue) or one flag per vertex (local regrading: only the
+/// edges of the flagged vertices start in the queue, still in canonical
+/// order); `on_progress(visits, queued)` is called after every `edges` visits.
 template <class Law, int Dimension, class GrowthRate, class Progress>
 Worklist_result run_worklist(const Edge_graph<Dimension>& g, const Edge_table& edges, const Law& law,
                              const Gradation_settings& settings, const GrowthRate& rate,
                              const std::vector<unsigned char>& frozen,
+                             const std::vector<unsigned char>& changed,
                              std::vector<typename Law::Metric>& values, std::size_t maximum_visits,
                              Progress&& on_progress)
 {
@@ -91,18 +94,29 @@ Worklist_result run_worklist(const Edge_graph<Dimension>& g, const Edge_table& e
   if(m == 0)
     return result;
 
-  std::vector<Cache> cache;
-  cache.reserve(n);
-  for(std::size_t i = 0; i < n; ++i)
-    cache.push_back(law.make_cache(values[i], settings));
+  // Decompositions are made when a vertex is first met: a local regrading
+  // touches few vertices.
+  std::vector<Cache> cache(n);
+  std::vector<unsigned char> cached(n, 0);
+  const auto cache_of = [&](std::uint32_t v) -> const Cache& {
+    if(!cached[v]) {
+      cache[v] = law.make_cache(values[v], settings);
+      cached[v] = 1;
+    }
+    return cache[v];
+  };
 
   // A ring buffer holds each edge at most once: capacity m suffices.
   // (Wrap-around by comparison: a division per push and pop costs more than the test.)
   std::vector<std::uint32_t> queue(m);
-  std::vector<unsigned char> queued(m, 1);
+  std::vector<unsigned char> queued(m, 0);
+  std::size_t head = 0, tail = 0, count = 0;
   for(std::size_t e = 0; e < m; ++e)
-    queue[e] = std::uint32_t(e);
-  std::size_t head = 0, tail = 0, count = m;
+    if(changed.empty() || changed[edges.first[e]] || changed[edges.second[e]]) {
+      queue[count++] = std::uint32_t(e);
+      queued[e] = 1;
+    }
+  tail = count == m ? 0 : count;
 
   const auto enqueue_edges_of = [&](std::uint32_t w) {
     for(std::size_t a = g.row_begin[w]; a < g.row_begin[w + 1]; ++a) {
@@ -138,8 +152,8 @@ Worklist_result run_worklist(const Edge_graph<Dimension>& g, const Edge_table& e
       view.vector[i] = FT(g.position[q][std::size_t(i)] - g.position[p][std::size_t(i)]);
     const bool p_frozen = !frozen.empty() && frozen[p];
     const bool q_frozen = !frozen.empty() && frozen[q];
-    const Vertex_view<Metric, Cache> vp{values[p], cache[p], p, p_frozen};
-    const Vertex_view<Metric, Cache> vq{values[q], cache[q], q, q_frozen};
+    const Vertex_view<Metric, Cache> vp{values[p], cache_of(p), p, p_frozen};
+    const Vertex_view<Metric, Cache> vq{values[q], cache_of(q), q, q_frozen};
     const unsigned changed = law(view, vp, vq, new_p, new_q, settings);
     if(changed & first_end_changed) {
       values[p] = new_p;
