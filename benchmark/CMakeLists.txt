@@ -9,3 +9,7 @@ target_link_libraries(bench_metric_field PRIVATE CGAL::Mesh_gradation mesh_grada
 
 add_executable(bench_eigensolver bench_eigensolver.cpp)
 target_link_libraries(bench_eigensolver PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
+
+add_executable(bench_local_regrading bench_local_regrading.cpp)
+target_include_directories(bench_local_regrading PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+target_link_libraries(bench_local_regrading PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)

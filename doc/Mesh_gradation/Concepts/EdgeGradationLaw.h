@@ -51,6 +51,8 @@ The edge is always presented with `p` the end of smaller vertex number
 
 \cgalHasModel `CGAL::Mesh_gradation::Seed_gradation_law<MetricKernel>` (the default)
 \cgalHasModel `CGAL::Mesh_gradation::Isotropic_gradation_law<MetricKernel>`
+\cgalHasModel `CGAL::Mesh_gradation::Metric_intersection_gradation_law<MetricKernel>` and its
+`Physical_space_gradation_law`, `Metric_space_gradation_law`, `Mixed_space_gradation_law`
 
 \sa `MetricKernel`
 \sa `CGAL::Mesh_gradation::Gradation_settings`
@@ -97,8 +99,9 @@ public:
   /// \name Operations
   /// @{
 
-  /// Returns the cache of the metric `M`. Called once for every vertex before
-  /// the traversal, and again each time the vertex's metric changes.
+  /// Returns the cache of the metric `M`. Called for a vertex when the traversal
+  /// first meets it, and again each time the vertex's metric changes.
+  /// `Vertex_cache` must be default constructible and copy assignable.
   Vertex_cache make_cache(const Metric& M, const CGAL::Mesh_gradation::Gradation_settings& settings) const;
 
   /*!

@@ -223,9 +223,22 @@ public:
   every direction it is at least as fine as both. It is a minimal such upper
   bound; in general no least one exists (equivalently: the unit ball of
   \f$ C \f$ is a maximal ellipsoid inside both unit balls, and no largest
-  one exists). It can be finer than both inputs in some directions.
+  one exists). It can be finer than both inputs in some directions. It must be
+  conservative in floating point too: the Eigen model stays within a relative
+  \f$ 10^{-7} \f$ of both inputs along every direction for eigenvalues spread
+  over 12 orders of magnitude (two passes in `long double` and a rounding margin).
   */
   Metric intersect(const Metric& A, const Metric& B) const;
+
+  /*!
+  Whether `B` is finer than `A` along some direction by more than the relative
+  size `tolerance`, beyond what rounding can decide: the largest eigenvalue of
+  \f$ A^{-1/2} B A^{-1/2} \f$ exceeds \f$ (1 + \mathrm{tolerance})^2 \f$ by more
+  than a rounding bound that also covers what `intersect()` can leave short.
+  The span-and-intersect laws use it to decide whether to change a vertex, so
+  that a field they graded is an exact fixed point.
+  */
+  bool is_finer_somewhere(const Spectral_form& B, const Spectral_form& A, FT tolerance) const;
 
   /// The same with `A` given by its spectral form,
   /// \f$ A = E \, \mathrm{diag}(1/h_i^2) \, E^T \f$ (`E` orthonormal, `sizes`

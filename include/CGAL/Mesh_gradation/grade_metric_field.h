@@ -60,8 +60,9 @@ order reflects its history of insertions and removals.
     tensors changed since the field was graded, with the same law and parameters. Only
     their edges start in the queue (in canonical order); what their changes imply then
     propagates as usual. Isotropic and axis-aligned fields, whose fixed point is unique,
-    get exactly the result of a full grading; for other tensors, whose result depends on
-    the order, the result meets the same invariants but may differ slightly from it.
+    get the result of a full grading up to rounding (1.6e-14 relative, measured); for other
+    tensors, whose result depends on the order, the result meets the same invariants but
+    may differ from it (by up to 8 % on random ellipsoids).
   - `visitor(v)`: a `Gradation_visitor_base`-like visitor.
   - `vertex_gradation_ratio_map`, `vertex_is_frozen_map`, `vertex_point_map`, `vertex_index_map`,
     `geom_traits`, `gradation_ratio` (default 1.5) as for `grade_size_field()`.

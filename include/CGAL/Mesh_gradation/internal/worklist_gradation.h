@@ -154,13 +154,13 @@ Worklist_result run_worklist(const Edge_graph<Dimension>& g, const Edge_table& e
     const bool q_frozen = !frozen.empty() && frozen[q];
     const Vertex_view<Metric, Cache> vp{values[p], cache_of(p), p, p_frozen};
     const Vertex_view<Metric, Cache> vq{values[q], cache_of(q), q, q_frozen};
-    const unsigned changed = law(view, vp, vq, new_p, new_q, settings);
-    if(changed & first_end_changed) {
+    const unsigned outcome = law(view, vp, vq, new_p, new_q, settings);
+    if(outcome & first_end_changed) {
       values[p] = new_p;
       cache[p] = law.make_cache(values[p], settings);
       enqueue_edges_of(p);
     }
-    if(changed & second_end_changed) {
+    if(outcome & second_end_changed) {
       values[q] = new_q;
       cache[q] = law.make_cache(values[q], settings);
       enqueue_edges_of(q);
