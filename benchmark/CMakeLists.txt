@@ -13,3 +13,7 @@ target_link_libraries(bench_eigensolver PRIVATE CGAL::Mesh_gradation mesh_gradat
 add_executable(bench_local_regrading bench_local_regrading.cpp)
 target_include_directories(bench_local_regrading PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 target_link_libraries(bench_local_regrading PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
+
+add_executable(bench_sizing_field bench_sizing_field.cpp)
+target_include_directories(bench_sizing_field PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+target_link_libraries(bench_sizing_field PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)

@@ -1,0 +1,217 @@
+// Copyright (c) 2026 The Mesh_gradation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// A graded sizing field for CGAL Mesh_3: sizes on the vertices of a background
+// Delaunay triangulation, graded once with grade_size_field(), and answered at
+// any point by point location (with a per-thread hint) and barycentric
+// interpolation. A model of Mesh_3's sizing field (cell_size, facet_size,
+// edge_size of Mesh_criteria_3), safe under Mesh_3's Parallel_tag.
+
+#ifndef CGAL_MESH_GRADATION_GRADED_SIZING_FIELD_3_H
+#define CGAL_MESH_GRADATION_GRADED_SIZING_FIELD_3_H
+
+#include <CGAL/Mesh_gradation/Gradation_report.h>
+#include <CGAL/Mesh_gradation/Invalid_input_error.h>
+#include <CGAL/Mesh_gradation/Triangulation_3_graph_traits.h>
+#include <CGAL/Mesh_gradation/grade_size_field.h>
+#include <CGAL/Mesh_gradation/internal/adaptive_box_sample.h>
+#include <CGAL/Mesh_gradation/internal/background_location.h>
+#include <CGAL/Mesh_gradation/parameters.h>
+
+#include <CGAL/Bbox_3.h>
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+
+#include <boost/property_map/function_property_map.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_gradation {
+
+/*!
+\ingroup PkgMeshGradationRef
+
+A sizing field for `Mesh_criteria_3` whose sizes are graded: the values of a
+(possibly steep) size function at the vertices of a background Delaunay
+triangulation, graded by `grade_size_field()`, and interpolated linearly
+(barycentric coordinates) in its cells. Build it with
+`make_graded_sizing_field_3()` from a `Mesh_complex_3_in_triangulation_3`, from
+an adaptive sample of a bounding box, or from any (point, size) samples.
+
+Answers at a point:
+- inside the background's convex hull: the barycentric interpolation in the
+  cell that contains it (exact for a linear field that is already graded);
+- outside it: the smallest size of the three vertices of a hull facet that
+  sees it (finer is the safe side; always the same facet for the same point);
+- on a background of dimension < 3 (all samples coplanar, or fewer than 4):
+  the size of the nearest vertex (found by a scan: such backgrounds are tiny).
+
+Queries locate the point starting from the cell of the previous query of the
+same thread on the same field (a `thread_local` hint): under `CGAL::Parallel_tag`
+threads share nothing mutable. Copies share the background (immutable).
+
+\tparam GeomTraits a model of `DelaunayTriangulationTraits_3`, e.g. `CGAL::Epick`.
+*/
+template <class GeomTraits>
+class Graded_sizing_field_3
+{
+public:
+  typedef GeomTraits Geom_traits;
+  typedef typename GeomTraits::FT FT;
+  typedef typename GeomTraits::Point_3 Point_3;
+
+  typedef CGAL::Triangulation_vertex_base_with_info_3<double, GeomTraits> Vertex_base;
+  typedef CGAL::Triangulation_data_structure_3<Vertex_base, CGAL::Delaunay_triangulation_cell_base_3<GeomTraits> >
+    Tds;
+  /// The background: vertex `info()` is the graded size.
+  typedef CGAL::Delaunay_triangulation_3<GeomTraits, Tds> Background;
+
+  /// Builds the background from (point, size) pairs and grades it with `np`
+  /// (the named parameters of `grade_size_field()`, e.g. `gradation_ratio`).
+  /// A point given twice keeps the smaller of its sizes.
+  /// \throws Invalid_input_error if `samples` is empty, holds a non-finite
+  ///         point, or as `grade_size_field()` (a size that is not finite and > 0).
+  template <class PointSizeRange, class NamedParameters = parameters::Default_named_parameters>
+  explicit Graded_sizing_field_3(const PointSizeRange& samples,
+                                 const NamedParameters& np = parameters::default_values())
+    : id_(internal::new_field_id())
+  {
+    constexpr const char* function_name = "CGAL::Mesh_gradation::Graded_sizing_field_3";
+    std::vector<std::pair<Point_3, double> > points;
+    for(const auto& sample : samples) {
+      const Point_3& q = sample.first;
+      if(!std::isfinite(CGAL::to_double(q.x())) || !std::isfinite(CGAL::to_double(q.y())) ||
+         !std::isfinite(CGAL::to_double(q.z())))
+        throw Invalid_input_error(std::string(function_name) + ": sample " + std::to_string(points.size()) +
+                                    " has a non-finite point",
+                                  "samples", points.size());
+      points.emplace_back(q, CGAL::to_double(sample.second));
+    }
+    if(points.empty())
+      throw Invalid_input_error(std::string(function_name) + ": no samples", "samples");
+    // Repeated points: the smaller size (Delaunay insertion would keep either).
+    std::sort(points.begin(), points.end(), [](const auto& u, const auto& v) {
+      return u.first < v.first || (u.first == v.first && u.second < v.second);
+    });
+    points.erase(std::unique(points.begin(), points.end(),
+                             [](const auto& u, const auto& v) { return u.first == v.first; }),
+                 points.end());
+    const auto dt = std::make_shared<Background>(points.begin(), points.end());
+    auto sizes = boost::make_function_property_map<typename Background::Vertex_handle, double&>(
+      [](typename Background::Vertex_handle v) -> double& { return v->info(); });
+    report_ = grade_size_field(*dt, sizes, np);
+    background_ = dt;
+  }
+
+  /// The size at `p`, as Mesh_3 asks for it (`dim` and `index` are not used).
+  template <class Index>
+  FT operator()(const Point_3& p, int, const Index&) const
+  {
+    return size_at(p);
+  }
+
+  /// The size at `p`.
+  FT operator()(const Point_3& p) const { return size_at(p); }
+
+  /// The size at `p` (see the class description for the three cases).
+  FT size_at(const Point_3& p) const
+  {
+    typedef internal::Background_location<Background> Location;
+    const Location where = internal::locate_in_background(*background_, p, id_);
+    double h = 0;
+    if(where.kind == Location::outside) {
+      h = where.vertices[0]->info();
+      for(int i = 1; i < where.count; ++i)
+        h = (std::min)(h, where.vertices[std::size_t(i)]->info());
+    } else {
+      for(int i = 0; i < where.count; ++i)
+        h += where.weights[std::size_t(i)] * where.vertices[std::size_t(i)]->info();
+    }
+    return FT(h);
+  }
+
+  const Background& background() const { return *background_; }
+  /// What the gradation of the background did.
+  const Gradation_report& report() const { return report_; }
+
+private:
+  std::shared_ptr<const Background> background_;
+  std::uint64_t id_;
+  Gradation_report report_;
+};
+
+/// Options of the adaptive sample of a bounding box (`make_graded_sizing_field_3()`).
+struct Adaptive_sampling
+{
+  /// Cells per side of the initial grid. A feature of the size function that
+  /// falls between the 3 x 3 x 3 samples of every initial cell can be missed.
+  int cells_per_side = 16;
+  /// A cell is split in 8 while the size function varies by more than this
+  /// fraction (largest / smallest - 1) over its 27 samples...
+  double relative_variation = 0.25;
+  /// ... and it is less than this many splits deep.
+  int maximum_depth = 6;
+};
+
+/*!
+\ingroup PkgMeshGradationRef
+A graded sizing field sampled at the vertices of a first (coarse) Mesh_3 run:
+`size_function(p)` at every finite vertex of `c3t3.triangulation()`, graded
+with `np`. The background resolves the function only as well as that mesh does.
+*/
+template <class C3T3, class SizeFunction, class NamedParameters = parameters::Default_named_parameters>
+auto make_graded_sizing_field_3(const C3T3& c3t3, const SizeFunction& size_function,
+                                const NamedParameters& np = parameters::default_values())
+  -> Graded_sizing_field_3<typename CGAL::Kernel_traits<typename C3T3::Triangulation::Bare_point>::Kernel>
+{
+  typedef typename C3T3::Triangulation Tr;
+  typedef typename Tr::Bare_point Point;
+  const Tr& tr = c3t3.triangulation();
+  const auto bare = tr.geom_traits().construct_point_3_object();
+  std::vector<std::pair<Point, double> > samples;
+  samples.reserve(tr.number_of_vertices());
+  for(auto v : tr.finite_vertex_handles()) {
+    const Point p = bare(v->point());
+    samples.emplace_back(p, CGAL::to_double(size_function(p)));
+  }
+  return Graded_sizing_field_3<typename CGAL::Kernel_traits<Point>::Kernel>(samples, np);
+}
+
+/*!
+\ingroup PkgMeshGradationRef
+A graded sizing field sampled adaptively in `box`: a grid of
+`sampling.cells_per_side` cells per side, each cell split in 8 (octree) where
+`size_function` varies by more than `sampling.relative_variation` over the cell,
+down to `sampling.maximum_depth` splits; the corners of all cells are sampled,
+Delaunay triangulated and graded with `np`. `GeomTraits` is the kernel of the
+points `size_function` takes.
+*/
+template <class GeomTraits, class SizeFunction, class NamedParameters = parameters::Default_named_parameters>
+Graded_sizing_field_3<GeomTraits> make_graded_sizing_field_3(const CGAL::Bbox_3& box, const SizeFunction& size_function,
+                                                             const NamedParameters& np = parameters::default_values(),
+                                                             const Adaptive_sampling& sampling = Adaptive_sampling())
+{
+  typedef typename GeomTraits::Point_3 Point;
+  const auto sampled = internal::adaptive_box_sample(
+    box, [&](double x, double y, double z) { return CGAL::to_double(size_function(Point(x, y, z))); },
+    sampling.cells_per_side, sampling.relative_variation, sampling.maximum_depth);
+  std::vector<std::pair<Point, double> > samples;
+  samples.reserve(sampled.size());
+  for(const auto& s : sampled)
+    samples.emplace_back(Point(s.first[0], s.first[1], s.first[2]), s.second);
+  return Graded_sizing_field_3<GeomTraits>(samples, np);
+}
+
+} // namespace Mesh_gradation
+} // namespace CGAL
+
+#endif // CGAL_MESH_GRADATION_GRADED_SIZING_FIELD_3_H

@@ -1,0 +1,114 @@
+// Copyright (c) 2026 The Mesh_gradation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// An adaptive sample of a box for a size function: an octree on a grid,
+// refined where the function varies, so that a Delaunay background resolves it
+// where it matters and stays coarse elsewhere.
+
+#ifndef CGAL_MESH_GRADATION_INTERNAL_ADAPTIVE_BOX_SAMPLE_H
+#define CGAL_MESH_GRADATION_INTERNAL_ADAPTIVE_BOX_SAMPLE_H
+
+#include <CGAL/Mesh_gradation/Invalid_input_error.h>
+
+#include <CGAL/Bbox_3.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_gradation {
+namespace internal {
+
+/// The corners of the leaves of the octree, with the value of `f` there: `cells_per_side` cells per side,
+/// a cell split in 8 while `f` (called as f(x, y, z)) varies by more than
+/// `relative_variation` over its 3 x 3 x 3 samples and it is less than
+/// `maximum_depth` splits deep. Every value of `f` is computed once.
+template <class Function>
+std::vector<std::pair<std::array<double, 3>, double> > adaptive_box_sample(const CGAL::Bbox_3& box, const Function& f,
+                                                       int cells_per_side, double relative_variation,
+                                                       int maximum_depth)
+{
+  const char* function_name = "CGAL::Mesh_gradation::make_graded_sizing_field_3";
+  if(cells_per_side < 1 || maximum_depth < 0 || maximum_depth > 10 || !(relative_variation > 0))
+    throw Invalid_input_error(std::string(function_name) +
+                                ": Adaptive_sampling needs cells_per_side >= 1, 0 <= maximum_depth <= 10 and "
+                                "relative_variation > 0",
+                              "sampling");
+  if(!(box.xmax() > box.xmin() && box.ymax() > box.ymin() && box.zmax() > box.zmin()))
+    throw Invalid_input_error(std::string(function_name) + ": the box is empty or flat", "box");
+
+  // Lattice of the finest level: N + 1 points per side.
+  const std::uint64_t top = std::uint64_t(1) << maximum_depth;
+  const std::uint64_t N = std::uint64_t(cells_per_side) * top;
+  const auto key = [N](std::uint64_t i, std::uint64_t j, std::uint64_t k) { return i + (N + 1) * (j + (N + 1) * k); };
+  const auto coordinate = [&](std::uint64_t i, double lo, double hi) { return lo + (hi - lo) * double(i) / double(N); };
+  std::unordered_map<std::uint64_t, double> value;
+  const auto f_at = [&](std::uint64_t i, std::uint64_t j, std::uint64_t k) {
+    const auto found = value.find(key(i, j, k));
+    if(found != value.end())
+      return found->second;
+    const double v = f(coordinate(i, box.xmin(), box.xmax()), coordinate(j, box.ymin(), box.ymax()),
+                       coordinate(k, box.zmin(), box.zmax()));
+    value.emplace(key(i, j, k), v);
+    return v;
+  };
+
+  std::vector<std::uint64_t> corners;
+  struct Cell
+  {
+    std::uint64_t i, j, k, size;
+  };
+  std::vector<Cell> stack;
+  for(std::uint64_t k = 0; k < N; k += top)
+    for(std::uint64_t j = 0; j < N; j += top)
+      for(std::uint64_t i = 0; i < N; i += top)
+        stack.push_back(Cell{i, j, k, top});
+  while(!stack.empty()) {
+    const Cell c = stack.back();
+    stack.pop_back();
+    bool split = false;
+    if(c.size > 1) {
+      const std::uint64_t h = c.size / 2;
+      double smallest = f_at(c.i, c.j, c.k), largest = smallest;
+      for(std::uint64_t dk = 0; dk <= c.size; dk += h)
+        for(std::uint64_t dj = 0; dj <= c.size; dj += h)
+          for(std::uint64_t di = 0; di <= c.size; di += h) {
+            const double v = f_at(c.i + di, c.j + dj, c.k + dk);
+            smallest = (std::min)(smallest, v);
+            largest = (std::max)(largest, v);
+          }
+      // Not finite or not positive: leave it to the gradation's check, which names the vertex.
+      split = smallest > 0 && std::isfinite(largest) && largest / smallest - 1 > relative_variation;
+      if(split)
+        for(int child = 0; child < 8; ++child)
+          stack.push_back(Cell{c.i + (child & 1) * h, c.j + ((child >> 1) & 1) * h, c.k + ((child >> 2) & 1) * h, h});
+    }
+    if(!split)
+      for(int corner = 0; corner < 8; ++corner)
+        corners.push_back(key(c.i + (corner & 1) * c.size, c.j + ((corner >> 1) & 1) * c.size,
+                              c.k + ((corner >> 2) & 1) * c.size));
+  }
+  std::sort(corners.begin(), corners.end());
+  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+  std::vector<std::pair<std::array<double, 3>, double> > samples;
+  samples.reserve(corners.size());
+  for(const std::uint64_t c : corners) {
+    const std::uint64_t i = c % (N + 1), j = (c / (N + 1)) % (N + 1), k = c / ((N + 1) * (N + 1));
+    const std::array<double, 3> x{coordinate(i, box.xmin(), box.xmax()), coordinate(j, box.ymin(), box.ymax()),
+                                  coordinate(k, box.zmin(), box.zmax())};
+    samples.emplace_back(x, f_at(i, j, k));
+  }
+  return samples;
+}
+
+} // namespace internal
+} // namespace Mesh_gradation
+} // namespace CGAL
+
+#endif // CGAL_MESH_GRADATION_INTERNAL_ADAPTIVE_BOX_SAMPLE_H
