@@ -94,7 +94,7 @@ int main(int argc, char** argv)
   for(auto p = polyhedron.points_begin(); p != polyhedron.points_end(); ++p)
     if(p->x() > tip.x())
       tip = *p;
-  const Point_feature_size raw{tip, 0.004 * diagonal, 0.06 * diagonal, 2.};
+  const Point_feature_size raw{tip, CGAL::NULL_VECTOR, 0.004 * diagonal, 0.06 * diagonal, 2.};
   const double margin = 0.02 * diagonal;
   const CGAL::Bbox_3 sampled(box.xmin() - margin, box.ymin() - margin, box.zmin() - margin, box.xmax() + margin,
                              box.ymax() + margin, box.zmax() + margin);

@@ -2,12 +2,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Mesh_3 on a polyhedral domain (CGAL's elephant) with a steep sizing
-// function, small near one point (the tip of the trunk) and large elsewhere:
+// function, small near one point and large elsewhere:
 // once with the raw function, once with the graded field built from it
 // (Graded_sizing_field_3 on an adaptive sample of the bounding box). Prints the
 // number of cells, the dihedral angles and the time of each.
+// The feature is a point inside the body: its centroid.
 //
 // Usage: mesh_3_graded_sizing [file.off = data/elephant.off] [gamma0 = 1.5]
+//                             [h_min h_max facet_distance, relative to the bounding box diagonal]
 
 #include "point_feature_size.h"
 
@@ -106,12 +108,16 @@ int main(int argc, char** argv)
   const CGAL::Bbox_3 box = CGAL::bbox_3(polyhedron.points_begin(), polyhedron.points_end());
   const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
                                     CGAL::square(box.zmax() - box.zmin()));
-  // The feature: the vertex of largest x (the elephant's trunk).
-  Point_3 tip = *polyhedron.points_begin();
+  // The feature: the centroid of the vertices (inside the elephant's body).
+  double cx = 0, cy = 0, cz = 0;
   for(auto p = polyhedron.points_begin(); p != polyhedron.points_end(); ++p)
-    if(p->x() > tip.x())
-      tip = *p;
-  const Point_feature_size raw{tip, 0.004 * diagonal, 0.06 * diagonal, 2.};
+    cx += p->x(), cy += p->y(), cz += p->z();
+  const double count = double(polyhedron.size_of_vertices());
+  const Point_3 center(cx / count, cy / count, cz / count);
+  const bool plane = argc > 6 && std::string(argv[6]) == "plane";
+  const double h_min = argc > 3 ? std::stod(argv[3]) : 0.004, h_max = argc > 4 ? std::stod(argv[4]) : 0.06;
+  const double distance = (argc > 5 ? std::stod(argv[5]) : 0.002) * diagonal;
+  const Point_feature_size raw{center, plane ? K::Vector_3(0, 0, 1) : CGAL::NULL_VECTOR, h_min * diagonal, h_max * diagonal, 2.};
 
   // The graded field: the raw function sampled adaptively in the (slightly
   // enlarged) bounding box, graded with gamma0.
@@ -123,13 +129,12 @@ int main(int argc, char** argv)
     MG::make_graded_sizing_field_3<K>(sampled, raw, MG::parameters::gradation_ratio(gamma0));
   const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  std::cout << file << ": " << polyhedron.size_of_vertices() << " vertices; sizes from " << raw.h_min << " at the tip "
+  std::cout << file << ": " << polyhedron.size_of_vertices() << " vertices; sizes from " << raw.h_min << " at the centroid "
             << "to " << raw.h_max << ", slope " << raw.slope << "\n"
             << "graded field: " << graded.background().number_of_vertices() << " background vertices, "
             << graded.report().modified_vertices << " sizes reduced (gamma0 = " << gamma0 << "), built in " << build
             << " s\n\n"
             << "field          tetrahedra  min angle mean angle  below 10°   Mesh_3 s\n";
-  const double distance = 0.002 * diagonal;
   mesh_and_report("raw function", domain, raw, distance);
   mesh_and_report("graded field", domain, graded, distance);
   return 0;

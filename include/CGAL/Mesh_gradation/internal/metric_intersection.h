@@ -21,8 +21,10 @@
 // Over six orders of magnitude the shortfall is 9e-14. The result is finer
 // than the minimal one by at most 6e-5 along its coarsest direction at twelve
 // orders (that direction's own precision in a double matrix, eps times the
-// spread). Cost: 3 to 4 us per call, against 0.75 us for one pass in double;
-// laws call it only to apply a change, never to test for one.
+// spread). Cost: 1 to 3 us per call, against 0.1 to 0.4 us for one pass in
+// double, which made the seed law 1.25 to 1.4 times slower on random
+// ellipsoids (benchmark/README.md); laws call it only to apply a change, never
+// to test for one. Two diagonal inputs take an exact shortcut.
 // (Where long double is double, as with MSVC, measure 2 alone applies.)
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_METRIC_INTERSECTION_H
@@ -84,6 +86,10 @@ template <class Metric>
 Metric conservative_intersection(const Metric& A, const Metric& B)
 {
   typedef typename Metric::Scalar FT;
+  // Both diagonal (axis-aligned fields, every tensor of the seed's example 1):
+  // the intersection is exact, entry by entry, at no cost.
+  if(A.isDiagonal(FT(0)) && B.isDiagonal(FT(0)))
+    return Metric(A.diagonal().cwiseMax(B.diagonal()).asDiagonal());
   typedef Intersection_number_type<FT> T;
   typedef Eigen::Matrix<T, Metric::RowsAtCompileTime, Metric::ColsAtCompileTime> Wide;
   const Wide a = A.template cast<T>(), b = B.template cast<T>();
