@@ -88,6 +88,8 @@ TEST_CASE("interpolation reproduces a linear field exactly; outside and degenera
                MG::Invalid_input_error);
   CHECK_THROWS(Sizing_field(std::vector<std::pair<Point_3, double> >{{Point_3(0, 0, 0), 1.}, {Point_3(1, 0, 0), -1.}}),
                MG::Invalid_input_error);
+  CHECK_THROWS(Sizing_field(std::vector<std::pair<Point_3, double> >{{Point_3(0, 0, 0), 1.}, {Point_3(0, 0, 0), std::nan("")}}),
+               MG::Invalid_input_error);
   // A repeated point keeps its smaller size.
   const Sizing_field twice(std::vector<std::pair<Point_3, double> >{{Point_3(0, 0, 0), 2.}, {Point_3(0, 0, 0), 1.}});
   CHECK(twice(Point_3(0, 0, 0)) == 1);
@@ -217,6 +219,13 @@ TEST_CASE("Mesh_3 meshes a sphere with the graded field: edge lengths follow the
   CHECK(ratio_near > 0.5 && ratio_near < 1.7);
   CHECK(ratio_far > 0.5 && ratio_far < 1.7);
   CHECK(length_far > 3 * length_near);
+  // The second way to build a background: the function at the vertices of this first mesh.
+  const Sizing_field from_mesh = MG::make_graded_sizing_field_3(c3t3, steep_size, MG::parameters::gradation_ratio(1.5));
+  CHECK(from_mesh.background().number_of_vertices() == tr.number_of_vertices());
+  std::size_t coarser = 0;
+  for(auto v : from_mesh.background().finite_vertex_handles())
+    coarser += v->info() > steep_size(v->point());
+  CHECK(coarser == 0 && from_mesh.report().modified_vertices > 0);
 }
 
 TEST_CASE("graded metric field: log-Euclidean and linear interpolation, outside, vertex values")

@@ -87,12 +87,7 @@ public:
     std::vector<std::pair<Point_3, std::size_t> > points;
     std::vector<Metric> metrics;
     for(const auto& sample : samples) {
-      const Point_3& q = sample.first;
-      if(!std::isfinite(CGAL::to_double(q.x())) || !std::isfinite(CGAL::to_double(q.y())) ||
-         !std::isfinite(CGAL::to_double(q.z())))
-        throw Invalid_input_error(std::string(function_name) + ": sample " + std::to_string(points.size()) +
-                                    " has a non-finite point",
-                                  "samples", points.size());
+      const Point_3& q = internal::checked_sample_point(sample.first, points.size(), function_name);
       points.emplace_back(q, metrics.size());
       metrics.push_back(sample.second);
     }
@@ -132,13 +127,14 @@ public:
         logarithms_.push_back(kernel_.log(M));
     }
     background_ = dt;
+    grid_ = internal::Start_grid<Background>(*dt);
   }
 
   /// The interpolated metric at `p` (see the class description for the three cases).
   Metric metric_at(const Point_3& p) const
   {
     typedef internal::Background_location<Background> Location;
-    const Location where = internal::locate_in_background(*background_, p, id_);
+    const Location where = internal::locate_in_background(*background_, p, id_, grid_);
     const auto metric_of = [&](int i) -> const Metric& { return metrics_[where.vertices[std::size_t(i)]->info()]; };
     if(where.kind == Location::outside) {
       Metric M = metric_of(0);
@@ -182,6 +178,7 @@ private:
   Metric_interpolation interpolation_;
   std::uint64_t id_;
   std::shared_ptr<const Background> background_;
+  internal::Start_grid<Background> grid_; // handles into *background_
   std::vector<Metric> metrics_, logarithms_;
   Gradation_report report_;
 };

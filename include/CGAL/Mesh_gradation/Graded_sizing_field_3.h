@@ -16,6 +16,7 @@
 #include <CGAL/Mesh_gradation/grade_size_field.h>
 #include <CGAL/Mesh_gradation/internal/adaptive_box_sample.h>
 #include <CGAL/Mesh_gradation/internal/background_location.h>
+#include <CGAL/Mesh_gradation/internal/error_messages.h>
 #include <CGAL/Mesh_gradation/parameters.h>
 
 #include <CGAL/Bbox_3.h>
@@ -88,13 +89,14 @@ public:
     constexpr const char* function_name = "CGAL::Mesh_gradation::Graded_sizing_field_3";
     std::vector<std::pair<Point_3, double> > points;
     for(const auto& sample : samples) {
-      const Point_3& q = sample.first;
-      if(!std::isfinite(CGAL::to_double(q.x())) || !std::isfinite(CGAL::to_double(q.y())) ||
-         !std::isfinite(CGAL::to_double(q.z())))
+      const Point_3& q = internal::checked_sample_point(sample.first, points.size(), function_name);
+      const double size = CGAL::to_double(sample.second);
+      // Checked here, not only by the gradation: the sort below needs numbers.
+      if(!(size > 0) || !std::isfinite(size))
         throw Invalid_input_error(std::string(function_name) + ": sample " + std::to_string(points.size()) +
-                                    " has a non-finite point",
+                                    " has size " + internal::describe_value(size) + "; sizes must be finite and > 0",
                                   "samples", points.size());
-      points.emplace_back(q, CGAL::to_double(sample.second));
+      points.emplace_back(q, size);
     }
     if(points.empty())
       throw Invalid_input_error(std::string(function_name) + ": no samples", "samples");
@@ -110,6 +112,7 @@ public:
       [](typename Background::Vertex_handle v) -> double& { return v->info(); });
     report_ = grade_size_field(*dt, sizes, np);
     background_ = dt;
+    grid_ = internal::Start_grid<Background>(*dt);
   }
 
   /// The size at `p`, as Mesh_3 asks for it (`dim` and `index` are not used).
@@ -126,7 +129,7 @@ public:
   FT size_at(const Point_3& p) const
   {
     typedef internal::Background_location<Background> Location;
-    const Location where = internal::locate_in_background(*background_, p, id_);
+    const Location where = internal::locate_in_background(*background_, p, id_, grid_);
     double h = 0;
     if(where.kind == Location::outside) {
       h = where.vertices[0]->info();
@@ -145,6 +148,7 @@ public:
 
 private:
   std::shared_ptr<const Background> background_;
+  internal::Start_grid<Background> grid_; // handles into *background_
   std::uint64_t id_;
   Gradation_report report_;
 };

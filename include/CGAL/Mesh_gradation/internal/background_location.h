@@ -20,10 +20,16 @@
 #ifndef CGAL_MESH_GRADATION_INTERNAL_BACKGROUND_LOCATION_H
 #define CGAL_MESH_GRADATION_INTERNAL_BACKGROUND_LOCATION_H
 
+#include <CGAL/Mesh_gradation/Invalid_input_error.h>
+
+#include <CGAL/Bbox_3.h>
 #include <CGAL/number_utils.h>
 #include <CGAL/squared_distance_3.h>
 
 #include <array>
+#include <cmath>
+#include <string>
+#include <vector>
 #include <atomic>
 #include <cstdint>
 #include <limits>
@@ -31,6 +37,18 @@
 namespace CGAL {
 namespace Mesh_gradation {
 namespace internal {
+
+/// The point of sample `index` of a field's samples, checked: finite coordinates.
+template <class Point>
+const Point& checked_sample_point(const Point& p, std::size_t index, const char* function_name)
+{
+  if(!std::isfinite(CGAL::to_double(p.x())) || !std::isfinite(CGAL::to_double(p.y())) ||
+     !std::isfinite(CGAL::to_double(p.z())))
+    throw Invalid_input_error(std::string(function_name) + ": sample " + std::to_string(index) +
+                                " has a non-finite point",
+                              "samples", index);
+  return p;
+}
 
 /// A fresh id for each field object.
 inline std::uint64_t new_field_id()
@@ -68,9 +86,66 @@ typename Triangulation::Cell_handle& thread_hint(std::uint64_t field_id)
   return cell;
 }
 
+/// Starting cells on a grid over the background's bounding box: the cell
+/// containing the center of each grid box. A walk from the grid box of the
+/// query is short even when consecutive queries are far apart.
+template <class Triangulation>
+class Start_grid
+{
+public:
+  typedef typename Triangulation::Cell_handle Cell_handle;
+  static constexpr int resolution = 16;
+
+  Start_grid() = default;
+  explicit Start_grid(const Triangulation& tr)
+  {
+    if(tr.dimension() < 3)
+      return;
+    box_ = CGAL::Bbox_3();
+    for(auto v : tr.finite_vertex_handles())
+      box_ += v->point().bbox();
+    cells_.resize(resolution * resolution * resolution);
+    Cell_handle previous;
+    for(int k = 0; k < resolution; ++k)
+      for(int j = 0; j < resolution; ++j)
+        for(int i = 0; i < resolution; ++i) {
+          const typename Triangulation::Point center(coordinate(i + 0.5, 0), coordinate(j + 0.5, 1),
+                                                     coordinate(k + 0.5, 2));
+          previous = tr.locate(center, previous);
+          cells_[std::size_t((k * resolution + j) * resolution + i)] = previous;
+        }
+  }
+
+  /// The starting cell for `p`, or a null handle if there is no grid.
+  template <class Point>
+  Cell_handle start_for(const Point& p) const
+  {
+    if(cells_.empty())
+      return Cell_handle();
+    const int i = index(CGAL::to_double(p.x()), 0), j = index(CGAL::to_double(p.y()), 1),
+              k = index(CGAL::to_double(p.z()), 2);
+    return cells_[std::size_t((k * resolution + j) * resolution + i)];
+  }
+
+private:
+  double coordinate(double t, int axis) const
+  {
+    return box_.min(axis) + (box_.max(axis) - box_.min(axis)) * t / resolution;
+  }
+  int index(double x, int axis) const
+  {
+    const double t = (x - box_.min(axis)) / (box_.max(axis) - box_.min(axis)) * resolution;
+    return t >= resolution ? resolution - 1 : (t > 0 ? int(t) : 0); // also NaN -> 0
+  }
+
+  CGAL::Bbox_3 box_;
+  std::vector<Cell_handle> cells_;
+};
+
 template <class Triangulation, class Point>
 Background_location<Triangulation> locate_in_background(const Triangulation& tr, const Point& p,
-                                                        std::uint64_t field_id)
+                                                        std::uint64_t field_id,
+                                                        const Start_grid<Triangulation>& grid)
 {
   typedef Background_location<Triangulation> Location;
   Location result;
@@ -88,8 +163,20 @@ Background_location<Triangulation> locate_in_background(const Triangulation& tr,
     }
     return result;
   }
+  // Start from the thread's previous cell or from the grid's, whichever has
+  // its first vertex closer to p.
   auto& hint = thread_hint<Triangulation>(field_id);
-  auto c = tr.locate(p, hint);
+  auto start = grid.start_for(p);
+  if(hint != typename Triangulation::Cell_handle() && start != typename Triangulation::Cell_handle()) {
+    const auto first_finite = [&](typename Triangulation::Cell_handle c) {
+      return tr.is_infinite(c->vertex(0)) ? c->vertex(1) : c->vertex(0);
+    };
+    if(CGAL::squared_distance(first_finite(hint)->point(), p) < CGAL::squared_distance(first_finite(start)->point(), p))
+      start = hint;
+  } else if(start == typename Triangulation::Cell_handle()) {
+    start = hint;
+  }
+  auto c = tr.locate(p, start);
   hint = c;
   if(tr.is_infinite(c)) {
     c = tr.locate(p, tr.infinite_cell());
