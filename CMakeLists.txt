@@ -15,6 +15,12 @@ endif()
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost REQUIRED)
+# TBB is optional; with it, the tests also run Mesh_3's parallel mode on a graded field.
+find_package(TBB QUIET)
+include(CGAL_TBB_support)
+if(TARGET CGAL::TBB_support)
+  message(STATUS "Mesh_gradation: TBB found, parallel tests enabled")
+endif()
 
 option(MESH_GRADATION_WARNINGS_AS_ERRORS "Treat warnings of the project's own targets as errors" OFF)
 option(MESH_GRADATION_BUILD_EXAMPLES "Build the examples" ON)

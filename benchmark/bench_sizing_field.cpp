@@ -5,6 +5,9 @@
 // query (points in random order and in spatial order, as a mesher asks), the
 // cost of building the field, and the whole Mesh_3 run with each field on the
 // elephant (a polyhedral domain). Medians of 5 (queries) and 3 (Mesh_3).
+// Two raw functions: a closed form (a point feature, a few ns) and sizes that
+// grow with the distance to the surface (an AABB-tree query, as a user's
+// function often is).
 //
 // Usage: bench_sizing_field [file.off = data/elephant.off] [queries = 1000000]
 
@@ -13,6 +16,9 @@
 
 #include <CGAL/Mesh_gradation/Graded_sizing_field_3.h>
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
 #include <CGAL/Mesh_criteria_3.h>
@@ -39,6 +45,7 @@ typedef CGAL::Mesh_criteria_3<Tr> Criteria;
 using measurement::Clock;
 using measurement::seconds_since;
 using measurement::Timing;
+typedef CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<Polyhedron> > > Surface_tree;
 
 namespace {
 
@@ -73,6 +80,23 @@ void time_mesh_3(const char* name, const Domain& domain, const Field& field, dou
   }
   std::printf("Mesh_3 with the %-14s %9zu cells   %s s\n", name, cells, Timing(t).str(1).c_str());
 }
+
+// Small at the surface, growing with the distance to it.
+struct Surface_distance_size
+{
+  typedef double FT;
+  const Surface_tree* tree;
+  double h_min, h_max, slope;
+  double operator()(const Point_3& p) const
+  {
+    return (std::min)(h_max, h_min + slope * std::sqrt(tree->squared_distance(p)));
+  }
+  template <class Index>
+  double operator()(const Point_3& p, int, const Index&) const
+  {
+    return (*this)(p);
+  }
+};
 
 } // namespace
 
@@ -126,9 +150,27 @@ int main(int argc, char** argv)
     std::printf("%-28s %18s %18s %8.1f\n", order == &points ? "random order" : "spatial (Hilbert) order",
                 r.str(1e9).c_str(), g.str(1e9).c_str(), g.median / r.median);
   }
+  // The same comparison for sizes that grow with the distance to the surface.
+  Surface_tree tree(faces(polyhedron).first, faces(polyhedron).second, polyhedron);
+  tree.accelerate_distance_queries();
+  const Surface_distance_size near_surface{&tree, 0.004 * diagonal, 0.06 * diagonal, 1.};
+  const auto start = Clock::now();
+  const auto graded_surface =
+    MG::make_graded_sizing_field_3<K>(sampled, near_surface, MG::parameters::gradation_ratio(1.5));
+  const double surface_build = seconds_since(start);
+  std::printf("\nsizes from the distance to the surface (AABB tree): graded field built in %.1f s, "
+              "%zu background vertices\n",
+              surface_build, graded_surface.background().number_of_vertices());
+  for(const auto* order : {&points, &sorted}) {
+    const Timing r = time_queries(near_surface, *order, sink), g = time_queries(graded_surface, *order, sink);
+    std::printf("%-28s %18s %18s %8.2f\n", order == &points ? "random order" : "spatial (Hilbert) order",
+                r.str(1e9).c_str(), g.str(1e9).c_str(), g.median / r.median);
+  }
   std::printf("\n");
   time_mesh_3("raw function", domain, raw, 0.002 * diagonal);
   time_mesh_3("graded field", domain, graded, 0.002 * diagonal);
+  time_mesh_3("surface raw", domain, near_surface, 0.002 * diagonal);
+  time_mesh_3("surface graded", domain, graded_surface, 0.002 * diagonal);
   std::printf("(checksum %g)\n", sink);
   return 0;
 }

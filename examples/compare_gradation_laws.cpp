@@ -14,16 +14,12 @@
 //
 // Usage: compare_gradation_laws [--full]   (--full: 50^3 cube instead of 20^3)
 
+#include "pipes_domain.h"
 #include "structured_cube_mesh.h"
 
 #include <CGAL/Mesh_gradation.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Labeled_mesh_domain_3.h>
-#include <CGAL/Mesh_complex_3_in_triangulation_3.h>
-#include <CGAL/Mesh_criteria_3.h>
-#include <CGAL/Mesh_triangulation_3.h>
-#include <CGAL/make_mesh_3.h>
 
 #include <boost/property_map/property_map.hpp>
 
@@ -249,46 +245,13 @@ Metric rotating_metric(const Vector& x)
 // half the rate ln(1.5) allows, across its own direction.
 Metric growing_metric(const Vector& x) { return diagonal_metric(Vector(0.1, 0.1, 0.03 + 0.2 * x[0])); }
 
-// The seed's example 2: pipe A along x (0 <= x <= 300), pipe B along y
-// (0 <= y <= 400), radius 50, both cut by z >= 0, in millimetres.
-typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-typedef K::Point_3 Point_3;
-const double radius = 50;
-
-double pipes(const Point_3& p)
-{
-  const double a = std::max({p.y() * p.y() + p.z() * p.z() - radius * radius, -p.x(), p.x() - 300});
-  const double b = std::max({p.x() * p.x() + p.z() * p.z() - radius * radius, -p.y(), p.y() - 400});
-  return std::max(std::min(a, b), -p.z());
-}
-
-// Eq. 17: on a cylindrical wall, 1 mm along the normal, 25 mm tangentially and
-// axially; 25 mm isotropic elsewhere.
-Metric pipe_metric(const Point_3& p)
-{
-  const double ra = std::hypot(p.y(), p.z()), rb = std::hypot(p.x(), p.z());
-  const bool on_a = p.x() >= 0 && p.x() <= 300 && std::abs(ra - radius) < 0.5;
-  const bool on_b = p.y() >= 0 && p.y() <= 400 && std::abs(rb - radius) < 0.5;
-  if(!on_a && !on_b)
-    return Metric::Identity() / (25. * 25.);
-  const bool use_a = on_a && (!on_b || std::abs(ra - radius) <= std::abs(rb - radius));
-  const Vector normal = use_a ? Vector(0, p.y(), p.z()).normalized() : Vector(p.x(), 0, p.z()).normalized();
-  return normal * normal.transpose() + (Metric::Identity() - normal * normal.transpose()) / (25. * 25.);
-}
+typedef pipes_domain::Point_3 Point_3;
+using pipes_domain::pipe_metric;
 
 bool pipes_on_mesh_3()
 {
-  typedef CGAL::Labeled_mesh_domain_3<K> Mesh_domain;
-  typedef CGAL::Mesh_triangulation_3<Mesh_domain>::type Tr;
-  typedef CGAL::Mesh_complex_3_in_triangulation_3<Tr> C3t3;
-  typedef CGAL::Mesh_criteria_3<Tr> Mesh_criteria;
-  namespace P = CGAL::parameters;
-  const Mesh_domain domain = Mesh_domain::create_implicit_mesh_domain(
-    pipes, K::Sphere_3(Point_3(150, 200, 25), 330. * 330.), P::relative_error_bound = 1e-7);
-  const Mesh_criteria criteria(P::facet_angle = 25, P::facet_size = 10, P::facet_distance = 1,
-                               P::cell_radius_edge_ratio = 3, P::cell_size = 10);
-  CGAL::get_default_random() = CGAL::Random(0);
-  const C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, P::no_perturb(), P::no_exude());
+  typedef pipes_domain::Tr Tr;
+  const pipes_domain::C3t3 c3t3 = pipes_domain::mesh_pipes();
   const Tr& tr = c3t3.triangulation();
 
   // The package grades every finite vertex and edge of the triangulation; the

@@ -14,4 +14,18 @@ mesh_gradation_test(test_metric_field)
 mesh_gradation_test(test_seed_examples)
 mesh_gradation_test(test_gradation_laws)
 find_package(Threads REQUIRED)
-mesh_gradation_test(test_sizing_fields Threads::Threads)
+if(TARGET CGAL::TBB_support)
+  mesh_gradation_test(test_sizing_fields Threads::Threads CGAL::TBB_support)
+else()
+  mesh_gradation_test(test_sizing_fields Threads::Threads)
+endif()
+
+# Medit and VTU files, and the command-line tool run on test/data (when the examples are built).
+mesh_gradation_test(test_io)
+target_compile_definitions(test_io PRIVATE MESH_GRADATION_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                           MESH_GRADATION_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_io_output")
+if(MESH_GRADATION_BUILD_EXAMPLES)
+  # The target is defined later (examples/), which add_dependencies and $<TARGET_FILE> allow.
+  target_compile_definitions(test_io PRIVATE MESH_GRADATION_TOOL="$<TARGET_FILE:mesh_gradation>")
+  add_dependencies(test_io mesh_gradation)
+endif()

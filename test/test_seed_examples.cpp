@@ -6,17 +6,13 @@
 // two intersecting pipes meshed by CGAL Mesh_3: boundary-layer sizes
 // propagate inward deeper as gamma0 -> 1, tangential sizes are kept.
 
+#include "pipes_domain.h"
 #include "structured_cube_mesh.h"
 #include "test_harness.h"
 
 #include <CGAL/Mesh_gradation.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Labeled_mesh_domain_3.h>
-#include <CGAL/Mesh_complex_3_in_triangulation_3.h>
-#include <CGAL/Mesh_criteria_3.h>
-#include <CGAL/Mesh_triangulation_3.h>
-#include <CGAL/make_mesh_3.h>
 
 #include <boost/property_map/property_map.hpp>
 
@@ -71,49 +67,13 @@ TEST_CASE("seed example 1 on the cube: hy stays 0.25, hx and hz follow their clo
 
 // ---------------------------------------------------------------- seed example 2
 
-namespace {
-
-// Pipe A along x (0 <= x <= 300), pipe B along y (0 <= y <= 400), radius 50,
-// both cut by z >= 0: the quarter of two intersecting pipes, in millimetres.
-const double radius = 50;
-
-double pipes(const Point_3& p)
-{
-  const double a = std::max({p.y() * p.y() + p.z() * p.z() - radius * radius, -p.x(), p.x() - 300});
-  const double b = std::max({p.x() * p.x() + p.z() * p.z() - radius * radius, -p.y(), p.y() - 400});
-  return std::max(std::min(a, b), -p.z());
-}
-
-// Eq. 17: on a cylindrical wall, 1 mm along the normal, 25 mm tangentially and
-// axially; 25 mm isotropic elsewhere.
-Eigen::Matrix3d pipe_metric(const Point_3& p)
-{
-  const double ra = std::hypot(p.y(), p.z()), rb = std::hypot(p.x(), p.z());
-  const bool on_a = p.x() >= 0 && p.x() <= 300 && std::abs(ra - radius) < 0.5;
-  const bool on_b = p.y() >= 0 && p.y() <= 400 && std::abs(rb - radius) < 0.5;
-  if(!on_a && !on_b)
-    return Eigen::Matrix3d::Identity() / (25. * 25.);
-  const bool use_a = on_a && (!on_b || std::abs(ra - radius) <= std::abs(rb - radius));
-  const Eigen::Vector3d normal = use_a ? Eigen::Vector3d(0, p.y(), p.z()).normalized()
-                                       : Eigen::Vector3d(p.x(), 0, p.z()).normalized();
-  return normal * normal.transpose() + (Eigen::Matrix3d::Identity() - normal * normal.transpose()) / (25. * 25.);
-}
-
-} // namespace
+using pipes_domain::pipe_metric;
+using pipes_domain::radius;
 
 TEST_CASE("seed example 2, the pipes: the boundary layer deepens as gamma0 -> 1, tangential sizes kept")
 {
-  typedef CGAL::Labeled_mesh_domain_3<K> Mesh_domain;
-  typedef CGAL::Mesh_triangulation_3<Mesh_domain>::type Tr;
-  typedef CGAL::Mesh_complex_3_in_triangulation_3<Tr> C3t3;
-  typedef CGAL::Mesh_criteria_3<Tr> Mesh_criteria;
-  namespace P = CGAL::parameters;
-  const Mesh_domain domain = Mesh_domain::create_implicit_mesh_domain(
-    pipes, K::Sphere_3(Point_3(150, 200, 25), 330. * 330.), P::relative_error_bound = 1e-7);
-  const Mesh_criteria criteria(P::facet_angle = 25, P::facet_size = 10, P::facet_distance = 1,
-                               P::cell_radius_edge_ratio = 3, P::cell_size = 10);
-  CGAL::get_default_random() = CGAL::Random(0);
-  const C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, P::no_perturb(), P::no_exude());
+  typedef pipes_domain::Tr Tr;
+  const pipes_domain::C3t3 c3t3 = pipes_domain::mesh_pipes();
   const Tr& tr = c3t3.triangulation();
   CHECK(tr.number_of_vertices() > 2000);
   std::cout << "  background mesh: " << tr.number_of_vertices() << " vertices (Mesh_3)\n";

@@ -21,7 +21,10 @@
 #include <CGAL/make_mesh_3.h>
 
 #include <cmath>
+#include <memory>
+#include <mutex>
 #include <random>
+#include <set>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -156,16 +159,53 @@ TEST_CASE("adaptive sample of a box: refined where the function varies")
   for(auto v : field.background().finite_vertex_handles())
     coarser += v->info() > steep_size(v->point()) * (1 + 1e-15);
   CHECK(coarser == 0);
-  CHECK(field(Point_3(1, 0, 0)) == steep_size(Point_3(1, 0, 0)));
+  // At the pole (on the box's face, so maybe just outside the hull of the
+  // samples, which are moved off the lattice by up to 0.5 % of a spacing): the
+  // smallest size, up to the graded variation over one finest cell (2/64).
+  const double at_pole = field(Point_3(1, 0, 0));
+  std::cout << "  size at the pole " << at_pole << "\n";
+  CHECK(at_pole >= 0.03 && at_pole <= 0.03 + std::log(1.5) * 2 / 64);
+  // Cells are not split below the sizes in them: without that limit (ratio 0)
+  // the octree goes to its full depth wherever the function varies by 25 %
+  // over a cell, with many more samples.
+  MG::Adaptive_sampling unlimited = sampling;
+  unlimited.cell_to_size_ratio = 0;
+  const Sizing_field finer = MG::make_graded_sizing_field_3<K>(box, steep_size, MG::parameters::gradation_ratio(1.5), unlimited);
+  std::cout << "  " << finer.background().number_of_vertices() << " samples without the cell-to-size limit\n";
+  CHECK(finer.background().number_of_vertices() > field.background().number_of_vertices() + 100);
   sampling.cells_per_side = 0;
   CHECK_THROWS(MG::make_graded_sizing_field_3<K>(box, steep_size, MG::parameters::gradation_ratio(1.5), sampling),
                MG::Invalid_input_error);
 }
 
-TEST_CASE("Mesh_3 meshes a sphere with the graded field: edge lengths follow the graded sizes")
+namespace {
+
+// Forwards Mesh_3's queries to a graded field and records which threads asked.
+struct Thread_recording_field
+{
+  typedef double FT;
+  const Sizing_field* field;
+  std::shared_ptr<std::mutex> mutex = std::make_shared<std::mutex>();
+  std::shared_ptr<std::set<std::thread::id>> threads = std::make_shared<std::set<std::thread::id>>();
+
+  template <class Index>
+  double operator()(const Point_3& p, int dimension, const Index& index) const
+  {
+    {
+      std::lock_guard<std::mutex> lock(*mutex);
+      threads->insert(std::this_thread::get_id());
+    }
+    return (*field)(p, dimension, index);
+  }
+};
+
+// Meshes the unit sphere with a graded field and checks that the edges follow
+// the graded sizes; with Parallel_tag, Mesh_3 queries the field from TBB's threads.
+template <class Concurrency_tag>
+void mesh_sphere_with_graded_field()
 {
   typedef CGAL::Labeled_mesh_domain_3<K> Domain;
-  typedef CGAL::Mesh_triangulation_3<Domain>::type Tr;
+  typedef typename CGAL::Mesh_triangulation_3<Domain, CGAL::Default, Concurrency_tag>::type Tr;
   typedef CGAL::Mesh_complex_3_in_triangulation_3<Tr> C3t3;
   typedef CGAL::Mesh_criteria_3<Tr> Criteria;
   namespace P = CGAL::parameters;
@@ -177,8 +217,9 @@ TEST_CASE("Mesh_3 meshes a sphere with the graded field: edge lengths follow the
   sampling.maximum_depth = 3;
   const Sizing_field field = MG::make_graded_sizing_field_3<K>(CGAL::Bbox_3(-1.1, -1.1, -1.1, 1.1, 1.1, 1.1),
                                                                steep_size, MG::parameters::gradation_ratio(1.5), sampling);
-  const Criteria criteria(P::facet_angle = 25, P::facet_size = field, P::facet_distance = 0.02,
-                          P::cell_radius_edge_ratio = 3, P::cell_size = field);
+  const Thread_recording_field recording{&field};
+  const Criteria criteria(P::facet_angle = 25, P::facet_size = recording, P::facet_distance = 0.02,
+                          P::cell_radius_edge_ratio = 3, P::cell_size = recording);
   CGAL::get_default_random() = CGAL::Random(0);
   const C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, P::no_perturb(), P::no_exude());
   CHECK(c3t3.number_of_cells_in_complex() > 500);
@@ -210,7 +251,8 @@ TEST_CASE("Mesh_3 meshes a sphere with the graded field: edge lengths follow the
       }
   ratio_near /= double(n_near), ratio_far /= double(n_far);
   length_near /= double(n_near), length_far /= double(n_far);
-  std::cout << "  " << c3t3.number_of_cells_in_complex() << " cells; edge length / graded size: mean " << ratio_near
+  std::cout << "  " << recording.threads->size() << " thread(s) queried the field; "
+            << c3t3.number_of_cells_in_complex() << " cells; edge length / graded size: mean " << ratio_near
             << " near the pole, " << ratio_far << " far from it, largest " << largest_ratio << "; mean lengths "
             << length_near << ", " << length_far << "\n";
   CHECK(largest_ratio < 2 / (1 - std::log(1.5)));
@@ -227,6 +269,20 @@ TEST_CASE("Mesh_3 meshes a sphere with the graded field: edge lengths follow the
     coarser += v->info() > steep_size(v->point());
   CHECK(coarser == 0 && from_mesh.report().modified_vertices > 0);
 }
+
+} // namespace
+
+TEST_CASE("Mesh_3 meshes a sphere with the graded field: edge lengths follow the graded sizes")
+{
+  mesh_sphere_with_graded_field<CGAL::Sequential_tag>();
+}
+
+#ifdef CGAL_LINKED_WITH_TBB
+TEST_CASE("parallel Mesh_3 (Parallel_tag) queries the graded field from several threads: the same bounds hold")
+{
+  mesh_sphere_with_graded_field<CGAL::Parallel_tag>();
+}
+#endif
 
 TEST_CASE("graded metric field: log-Euclidean and linear interpolation, outside, vertex values")
 {

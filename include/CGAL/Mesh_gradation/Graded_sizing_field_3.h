@@ -162,6 +162,10 @@ struct Adaptive_sampling
   /// A cell is split in 8 while the size function varies by more than this
   /// fraction (largest / smallest - 1) over its 27 samples...
   double relative_variation = 0.25;
+  /// ... its longest side is more than this multiple of the smallest of those
+  /// sizes (0: no such limit; a mesher resolves nothing finer than its sizes,
+  /// and without the limit a steep layer costs millions of samples) ...
+  double cell_to_size_ratio = 1;
   /// ... and it is less than this many splits deep.
   int maximum_depth = 6;
 };
@@ -194,8 +198,9 @@ auto make_graded_sizing_field_3(const C3T3& c3t3, const SizeFunction& size_funct
 \ingroup PkgMeshGradationRef
 A graded sizing field sampled adaptively in `box`: a grid of
 `sampling.cells_per_side` cells per side, each cell split in 8 (octree) where
-`size_function` varies by more than `sampling.relative_variation` over the cell,
-down to `sampling.maximum_depth` splits; the corners of all cells are sampled,
+`size_function` varies by more than `sampling.relative_variation` over the cell
+and the cell is larger than `sampling.cell_to_size_ratio` times the smallest
+size sampled in it, down to `sampling.maximum_depth` splits; the corners of all cells are sampled,
 Delaunay triangulated and graded with `np`. `GeomTraits` is the kernel of the
 points `size_function` takes.
 */
@@ -207,7 +212,7 @@ Graded_sizing_field_3<GeomTraits> make_graded_sizing_field_3(const CGAL::Bbox_3&
   typedef typename GeomTraits::Point_3 Point;
   const auto sampled = internal::adaptive_box_sample(
     box, [&](double x, double y, double z) { return CGAL::to_double(size_function(Point(x, y, z))); },
-    sampling.cells_per_side, sampling.relative_variation, sampling.maximum_depth);
+    sampling.cells_per_side, sampling.relative_variation, sampling.cell_to_size_ratio, sampling.maximum_depth);
   std::vector<std::pair<Point, double> > samples;
   samples.reserve(sampled.size());
   for(const auto& s : sampled)

@@ -27,18 +27,20 @@ namespace internal {
 
 /// The corners of the leaves of the octree, with the value of `f` there: `cells_per_side` cells per side,
 /// a cell split in 8 while `f` (called as f(x, y, z)) varies by more than
-/// `relative_variation` over its 3 x 3 x 3 samples and it is less than
+/// `relative_variation` over its 3 x 3 x 3 samples, its longest side is more
+/// than `cell_to_size_ratio` times the smallest of them, and it is less than
 /// `maximum_depth` splits deep. Every value of `f` is computed once.
 template <class Function>
 std::vector<std::pair<std::array<double, 3>, double> > adaptive_box_sample(const CGAL::Bbox_3& box, const Function& f,
                                                        int cells_per_side, double relative_variation,
-                                                       int maximum_depth)
+                                                       double cell_to_size_ratio, int maximum_depth)
 {
   const char* function_name = "CGAL::Mesh_gradation::make_graded_sizing_field_3";
-  if(cells_per_side < 1 || maximum_depth < 0 || maximum_depth > 10 || !(relative_variation > 0))
+  if(cells_per_side < 1 || maximum_depth < 0 || maximum_depth > 10 || !(relative_variation > 0) ||
+     !(cell_to_size_ratio >= 0))
     throw Invalid_input_error(std::string(function_name) +
-                                ": Adaptive_sampling needs cells_per_side >= 1, 0 <= maximum_depth <= 10 and "
-                                "relative_variation > 0",
+                                ": Adaptive_sampling needs cells_per_side >= 1, 0 <= maximum_depth <= 10, "
+                                "relative_variation > 0 and cell_to_size_ratio >= 0",
                               "sampling");
   if(!(box.xmax() > box.xmin() && box.ymax() > box.ymin() && box.zmax() > box.zmin()))
     throw Invalid_input_error(std::string(function_name) + ": the box is empty or flat", "box");
@@ -47,15 +49,32 @@ std::vector<std::pair<std::array<double, 3>, double> > adaptive_box_sample(const
   const std::uint64_t top = std::uint64_t(1) << maximum_depth;
   const std::uint64_t N = std::uint64_t(cells_per_side) * top;
   const auto key = [N](std::uint64_t i, std::uint64_t j, std::uint64_t k) { return i + (N + 1) * (j + (N + 1) * k); };
-  const auto coordinate = [&](std::uint64_t i, double lo, double hi) { return lo + (hi - lo) * double(i) / double(N); };
+  // Lattice points are moved by a deterministic offset of at most 1 % of the
+  // finest spacing: an exact lattice is the worst case for Delaunay (8
+  // cospherical points per cell, every predicate decided in exact arithmetic,
+  // 10x slower); `f` is evaluated where the sample is.
+  const auto jitter = [](std::uint64_t k, int axis) {
+    std::uint64_t z = k * 3 + std::uint64_t(axis) + 0x9E3779B97F4A7C15ull; // splitmix64
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return 0.01 * (double(z >> 11) / double(std::uint64_t(1) << 53) - 0.5);
+  };
+  const auto lattice_coordinate = [&](std::uint64_t k, std::uint64_t i, int axis, double lo, double hi) {
+    return lo + (hi - lo) * (double(i) + jitter(k, axis)) / double(N);
+  };
+  const double longest_finest_side =
+    (std::max)({box.xmax() - box.xmin(), box.ymax() - box.ymin(), box.zmax() - box.zmin()}) / double(N);
   std::unordered_map<std::uint64_t, double> value;
   const auto f_at = [&](std::uint64_t i, std::uint64_t j, std::uint64_t k) {
     const auto found = value.find(key(i, j, k));
     if(found != value.end())
       return found->second;
-    const double v = f(coordinate(i, box.xmin(), box.xmax()), coordinate(j, box.ymin(), box.ymax()),
-                       coordinate(k, box.zmin(), box.zmax()));
-    value.emplace(key(i, j, k), v);
+    const std::uint64_t c = key(i, j, k);
+    const double v = f(lattice_coordinate(c, i, 0, box.xmin(), box.xmax()),
+                       lattice_coordinate(c, j, 1, box.ymin(), box.ymax()),
+                       lattice_coordinate(c, k, 2, box.zmin(), box.zmax()));
+    value.emplace(c, v);
     return v;
   };
 
@@ -84,7 +103,11 @@ std::vector<std::pair<std::array<double, 3>, double> > adaptive_box_sample(const
             largest = (std::max)(largest, v);
           }
       // Not finite or not positive: leave it to the gradation's check, which names the vertex.
-      split = smallest > 0 && std::isfinite(largest) && largest / smallest - 1 > relative_variation;
+      // Once a cell is no larger than the sizes in it, a finer sample would
+      // resolve what the mesher cannot see (and a steep layer would cost
+      // millions of samples).
+      split = smallest > 0 && std::isfinite(largest) && largest / smallest - 1 > relative_variation &&
+              longest_finest_side * double(c.size) > cell_to_size_ratio * smallest;
       if(split)
         for(int child = 0; child < 8; ++child)
           stack.push_back(Cell{c.i + (child & 1) * h, c.j + ((child >> 1) & 1) * h, c.k + ((child >> 2) & 1) * h, h});
@@ -100,8 +123,9 @@ std::vector<std::pair<std::array<double, 3>, double> > adaptive_box_sample(const
   samples.reserve(corners.size());
   for(const std::uint64_t c : corners) {
     const std::uint64_t i = c % (N + 1), j = (c / (N + 1)) % (N + 1), k = c / ((N + 1) * (N + 1));
-    const std::array<double, 3> x{coordinate(i, box.xmin(), box.xmax()), coordinate(j, box.ymin(), box.ymax()),
-                                  coordinate(k, box.zmin(), box.zmax())};
+    const std::array<double, 3> x{lattice_coordinate(c, i, 0, box.xmin(), box.xmax()),
+                                  lattice_coordinate(c, j, 1, box.ymin(), box.ymax()),
+                                  lattice_coordinate(c, k, 2, box.zmin(), box.zmax())};
     samples.emplace_back(x, f_at(i, j, k));
   }
   return samples;
