@@ -12,3 +12,25 @@ mesh_gradation_example(user_mesh_type)
 mesh_gradation_example(seed_example_1 20)
 mesh_gradation_example(compare_gradation_laws)
 mesh_gradation_example(mesh_3_graded_sizing ${MESH_GRADATION_DATA_DIR}/elephant.off)
+mesh_gradation_example(draw_metric_ellipses ${CMAKE_CURRENT_BINARY_DIR}/fig)
+
+# The command-line tool: grades a Medit .sol on its .mesh (mesh_gradation --help).
+add_executable(mesh_gradation mesh_gradation_tool.cpp)
+target_link_libraries(mesh_gradation PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
+install(TARGETS mesh_gradation RUNTIME DESTINATION bin)
+if(BUILD_TESTING)
+  set(MESH_GRADATION_TEST_DATA ${PROJECT_SOURCE_DIR}/test/data)
+  add_test(NAME tool_help COMMAND mesh_gradation --help)
+  set_tests_properties(tool_help PROPERTIES PASS_REGULAR_EXPRESSION "Usage: mesh_gradation")
+  add_test(NAME tool_report COMMAND mesh_gradation ${MESH_GRADATION_TEST_DATA}/cube.mesh
+                                    ${MESH_GRADATION_TEST_DATA}/cube_metric.sol --gradation-ratio 2)
+  set_tests_properties(tool_report PROPERTIES PASS_REGULAR_EXPRESSION "modified vertices +[1-9]")
+  # Bad input: non-zero exit and one line naming the file and the line.
+  add_test(NAME tool_bad_input COMMAND mesh_gradation ${MESH_GRADATION_TEST_DATA}/square.mesh
+                                       ${MESH_GRADATION_TEST_DATA}/square_not_positive.sol)
+  set_tests_properties(tool_bad_input PROPERTIES WILL_FAIL TRUE)
+  add_test(NAME tool_bad_input_message COMMAND mesh_gradation ${MESH_GRADATION_TEST_DATA}/square.mesh
+                                               ${MESH_GRADATION_TEST_DATA}/square_not_positive.sol)
+  set_tests_properties(tool_bad_input_message PROPERTIES
+    PASS_REGULAR_EXPRESSION "square_not_positive.sol:9: the tensor of vertex 4 of 9 is not positive definite")
+endif()

@@ -8,11 +8,16 @@
 // C = integral of sqrt(det M) (a predictor of the element count) next to the
 // paper's table 1 (tetrahedra of the meshes conforming to the graded fields).
 //
-// Usage: seed_example_1 [cells per side = 50]
+// Usage: seed_example_1 [cells per side = 50] [--write-files]
+//   --write-files: also write the mesh and the original metric as
+//   cube_original.mesh / cube_original.sol (Medit) and each graded field as
+//   cube_graded_<gamma0>.vtu (ParaView), in the current directory.
 
 #include "structured_cube_mesh.h"
 
 #include <CGAL/Mesh_gradation.h>
+#include <CGAL/Mesh_gradation/IO/Medit.h>
+#include <CGAL/Mesh_gradation/IO/write_vtu.h>
 
 #include <boost/property_map/property_map.hpp>
 
@@ -20,13 +25,25 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <string>
 #include <vector>
 
 int main(int argc, char** argv)
 {
   namespace MG = CGAL::Mesh_gradation;
   const int n = argc > 1 ? std::atoi(argv[1]) : 50;
+  const bool write_files = argc > 2 && std::strcmp(argv[2], "--write-files") == 0;
   const Cube_mesh cube(n);
+  CGAL::Mesh_gradation::IO::Medit_mesh medit;
+  if(write_files) {
+    medit = cube_as_medit(cube);
+    std::vector<Eigen::Matrix3d> original;
+    for(const auto& p : cube.points)
+      original.push_back(diagonal_metric(example_1_sizes(p)));
+    CGAL::Mesh_gradation::IO::write_medit_mesh("cube_original.mesh", medit);
+    CGAL::Mesh_gradation::IO::write_medit_sol("cube_original.sol", CGAL::Mesh_gradation::IO::sol_from_metrics<3>(original));
+  }
   const double gamma0s[] = {1.5, 1.75, 2, 3, 4, 8};
   const double paper_tetrahedra[] = {79427, 39764, 29480, 17594, 15651, 13952};
 
@@ -50,6 +67,11 @@ int main(int argc, char** argv)
       complexity[g] += cube.vertex_volume(v) * std::sqrt(M[v].determinant());
     if(!r.converged)
       return EXIT_FAILURE;
+    if(write_files) {
+      char name[64];
+      std::snprintf(name, sizeof(name), "cube_graded_%g.vtu", gamma0s[g]);
+      CGAL::Mesh_gradation::IO::write_vtu(name, medit, M);
+    }
     std::printf("%7.2f %10zu %10.2f %8.2f %12.0f %9.2f %12.0f %9.2f\n", gamma0s[g], r.modified_vertices,
                 double(r.edge_visits) / double(r.number_of_edges), seconds, complexity[g],
                 complexity[g] / complexity[5], paper_tetrahedra[g], paper_tetrahedra[g] / paper_tetrahedra[5]);

@@ -10,6 +10,7 @@
 #define MESH_GRADATION_EXAMPLES_STRUCTURED_CUBE_MESH_H
 
 #include <CGAL/Mesh_gradation/Gradation_graph_traits.h>
+#include <CGAL/Mesh_gradation/IO/Medit_mesh.h>
 
 #include <CGAL/Simple_cartesian.h>
 
@@ -96,6 +97,33 @@ inline Eigen::Vector3d example_1_sizes(const Cube_mesh::Point& p)
 inline Eigen::Matrix3d diagonal_metric(const Eigen::Vector3d& h)
 {
   return Eigen::Vector3d(1 / (h[0] * h[0]), 1 / (h[1] * h[1]), 1 / (h[2] * h[2])).asDiagonal();
+}
+
+/// The cube as a Medit mesh: the same vertex numbering, 6 Kuhn tetrahedra per
+/// cell, whose edges are exactly the 7 offsets of Cube_mesh's edges.
+inline CGAL::Mesh_gradation::IO::Medit_mesh cube_as_medit(const Cube_mesh& c)
+{
+  CGAL::Mesh_gradation::IO::Medit_mesh m;
+  m.dimension = 3;
+  for(const auto& p : c.points)
+    m.points.push_back({p.x(), p.y(), p.z()});
+  m.point_references.assign(m.points.size(), 0);
+  const int axis_orders[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for(int k = 0; k < c.n; ++k)
+    for(int j = 0; j < c.n; ++j)
+      for(int i = 0; i < c.n; ++i)
+        for(const auto& order : axis_orders) {
+          int x[3] = {i, j, k};
+          CGAL::Mesh_gradation::IO::Medit_element<4> t;
+          t.vertices[0] = c.index(x[0], x[1], x[2]);
+          for(int s = 0; s < 3; ++s) {
+            ++x[order[s]];
+            t.vertices[s + 1] = c.index(x[0], x[1], x[2]);
+          }
+          t.reference = 1;
+          m.tetrahedra.push_back(t);
+        }
+  return m;
 }
 
 #endif // MESH_GRADATION_EXAMPLES_STRUCTURED_CUBE_MESH_H
