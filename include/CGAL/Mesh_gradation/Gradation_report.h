@@ -14,8 +14,15 @@ struct Gradation_report
 {
   /// `true` when the run reached the law's fixed point: no edge needs a change
   /// (up to the change tolerance; an edge next to a frozen vertex may stay beyond
-  /// the bound). `false` only when the cap on edge visits stopped the run.
+  /// the bound). `false` when the cap on edge visits stopped the run, or when
+  /// edges stalled (`stalled_edges > 0`).
   bool converged = true;
+  /// Tensor laws: the number of edges on which the law asked for a change that
+  /// left both tensors as they were, bit for bit (rounding, with extreme
+  /// anisotropy, can keep the never-coarser intersection from making it). Such
+  /// an edge is not visited again unless an end changes; it may stay beyond
+  /// the bound. Always 0 for `grade_size_field()`.
+  std::size_t stalled_edges = 0;
   /// Number of edge examinations. For `grade_size_field()` each edge is examined
   /// once from each end (two per edge); for tensors, once per queue visit.
   std::size_t edge_visits = 0;

@@ -64,11 +64,18 @@ order reflects its history of insertions and removals.
     tensors, whose result depends on the order, the result meets the same invariants but
     may differ from it (by up to 8 % on random ellipsoids).
   - `visitor(v)`: a `Gradation_visitor_base`-like visitor.
+  - `validate_input(bool)`: default `true`: every tensor is checked (finite, symmetric
+    within 1e-10 relative to its norm, positive definite with finite sizes), and so are the
+    per-vertex ratios and the keys of associative maps, as for `grade_size_field()`. `false`
+    skips these per-vertex checks (one eigen-solve per vertex), for callers who vouch for
+    their data; tensors are still symmetrized, and a bad tensor then gives an unspecified
+    field.
   - `vertex_gradation_ratio_map`, `vertex_is_frozen_map`, `vertex_point_map`, `vertex_index_map`,
     `geom_traits`, `gradation_ratio` (default 1.5) as for `grade_size_field()`.
 
 \throws Invalid_input_error for a tensor that is not finite, symmetric (relative
-        tolerance 1e-10) and positive definite, an `isotropy_tolerance` outside [1e-12, 1e-5],
+        tolerance 1e-10) and positive definite, a vertex missing from an associative map,
+        an `isotropy_tolerance` outside [1e-12, 1e-5],
         and for the cases of `grade_size_field()`; the caller's map is then untouched.
 */
 template <class Graph, class MetricMap, class NamedParameters = parameters::Default_named_parameters>
@@ -112,16 +119,25 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
   auto&& visitor_parameter = parameters::get_parameter_reference(np, CGAL::internal_np::visitor);
   auto& visitor = internal::visitor_or(visitor_parameter, default_visitor);
 
+  const bool validate = internal::validation_enabled(np);
+  if(validate)
+    internal::check_point_map_keys(g, np, function_name);
   const Snapshot snapshot(g, np, function_name);
   const std::size_t n = snapshot.number_of_vertices();
   const std::size_t m = snapshot.graph.number_of_edges();
   visitor.on_started(n, m);
 
   // Read and check every tensor before anything is written.
+  if(validate)
+    internal::check_keys_present(snapshot, metrics, "metrics", function_name);
   std::vector<Metric> values;
   values.reserve(n);
   for(std::size_t i = 0; i < n; ++i) {
     const Metric M = get(metrics, snapshot.vertices[i]);
+    if(!validate) {
+      values.push_back(M == M.transpose() ? M : Kernel::symmetrized(M));
+      continue;
+    }
     const std::string problem = kernel.check(M);
     if(!problem.empty())
       throw Invalid_input_error(std::string(function_name) + ": the metric of " +
@@ -130,7 +146,7 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
                                 {snapshot.graph.position[i].begin(), snapshot.graph.position[i].end()});
     values.push_back(M == M.transpose() ? M : Kernel::symmetrized(M));
   }
-  const std::vector<unsigned char> frozen = internal::frozen_flags(snapshot, np);
+  const std::vector<unsigned char> frozen = internal::frozen_flags(snapshot, np, function_name);
   const std::vector<unsigned char> changed = internal::changed_flags(snapshot, np, function_name);
   static_assert(parameters::is_default_parameter<NamedParameters, internal_np::frozen_vertex_gradation_ratio_t>::value,
                 "grade_metric_field: frozen_vertex_gradation_ratio is implemented for size fields only");
@@ -138,7 +154,7 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
   if constexpr(!parameters::is_default_parameter<NamedParameters,
                                                  internal_np::vertex_gradation_ratio_t>::value)
     log_ratio = internal::checked_vertex_log_ratios(
-      snapshot, get_parameter(np, internal_np::vertex_gradation_ratio), function_name);
+      snapshot, get_parameter(np, internal_np::vertex_gradation_ratio), function_name, validate);
 
   const std::size_t default_cap = (std::max)(std::size_t(1000000), 1000 * m);
   const std::size_t cap = choose_parameter(get_parameter(np, internal_np::maximum_edge_visits), default_cap);
@@ -156,6 +172,7 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
 
   Gradation_report report;
   report.converged = run.converged;
+  report.stalled_edges = run.stalled_edges;
   report.edge_visits = run.edge_visits;
   report.number_of_vertices = n;
   report.number_of_edges = m;

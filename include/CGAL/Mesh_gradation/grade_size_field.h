@@ -65,11 +65,20 @@ multi-source Dijkstra (each vertex settled once).
     Not through other frozen vertices. Cannot be combined with `changed_vertices`.
   - `visitor(v)`: a `Gradation_visitor_base`-like visitor (`on_started`, `on_vertex_modified`
     with the sizes before and after, `on_progress` once at the end, `on_finished`).
+  - `validate_input(bool)`: default `true`: every size must be finite and > 0, every
+    vertex ratio finite and > 1, and an associative property map
+    (`boost::associative_property_map`, `boost::const_associative_property_map`) given for
+    the sizes, the points, the ratios or the frozen flags must hold every vertex (reading a
+    missing key would insert one into the caller's container). `false` skips these
+    per-vertex checks, for callers who vouch for their data (a bad value then gives an
+    unspecified field, never a crash); gamma0, the other parameters and the finiteness
+    of the points are still checked.
 
 \returns a `Gradation_report` (always `converged`; two `edge_visits` per edge, fewer
          with `changed_vertices`).
 \throws Invalid_input_error for gamma0 or a vertex ratio that is not finite and > 1,
-        a size that is not finite and > 0, a non-finite point, inconsistent vertex indices,
+        a size that is not finite and > 0, a vertex missing from an associative map,
+        a non-finite point, inconsistent vertex indices,
         a `changed_vertices` descriptor that is not a vertex of `g`.
         An empty graph is not an error: nothing to do.
 */
@@ -84,13 +93,18 @@ Gradation_report grade_size_field(const Graph& g, SizeMap sizes,
   Gradation_visitor_base default_visitor;
   auto&& visitor_parameter = parameters::get_parameter_reference(np, CGAL::internal_np::visitor);
   auto& visitor = internal::visitor_or(visitor_parameter, default_visitor);
+  const bool validate = internal::validation_enabled(np);
+  if(validate)
+    internal::check_point_map_keys(g, np, function_name);
   const internal::Graph_snapshot<Graph, NamedParameters> snapshot(g, np, function_name);
   const std::size_t n = snapshot.number_of_vertices();
 
+  if(validate)
+    internal::check_keys_present(snapshot, sizes, "sizes", function_name);
   std::vector<double> h(n);
   for(std::size_t i = 0; i < n; ++i) {
     h[i] = CGAL::to_double(get(sizes, snapshot.vertices[i]));
-    if(!(h[i] > 0.) || !std::isfinite(h[i]))
+    if(validate && (!(h[i] > 0.) || !std::isfinite(h[i])))
       throw Invalid_input_error(std::string(function_name) + ": " +
                                   internal::describe_vertex(i, snapshot.graph.position[i]) +
                                   " has size " + internal::describe_value(h[i]) +
@@ -99,7 +113,7 @@ Gradation_report grade_size_field(const Graph& g, SizeMap sizes,
                                 {snapshot.graph.position[i].begin(), snapshot.graph.position[i].end()});
   }
   const std::vector<double> input = h;
-  const std::vector<unsigned char> frozen = internal::frozen_flags(snapshot, np);
+  const std::vector<unsigned char> frozen = internal::frozen_flags(snapshot, np, function_name);
   std::vector<unsigned char> seeds = internal::changed_flags(snapshot, np, function_name);
   internal::add_neighbours(snapshot.graph, seeds);
   if constexpr(!parameters::is_default_parameter<NamedParameters,
@@ -121,7 +135,7 @@ Gradation_report grade_size_field(const Graph& g, SizeMap sizes,
   if constexpr(!parameters::is_default_parameter<NamedParameters,
                                                  internal_np::vertex_gradation_ratio_t>::value) {
     const std::vector<double> log_ratio = internal::checked_vertex_log_ratios(
-      snapshot, parameters::get_parameter(np, internal_np::vertex_gradation_ratio), function_name);
+      snapshot, parameters::get_parameter(np, internal_np::vertex_gradation_ratio), function_name, validate);
     report.edge_visits = internal::grade_sizes_exactly(
       snapshot.graph, internal::Vertex_growth_rate{&log_ratio}, frozen, h, seeds);
   } else {

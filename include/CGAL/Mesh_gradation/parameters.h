@@ -37,7 +37,8 @@ namespace internal_np {
   X(never_coarser_t, never_coarser, never_coarser)                             \
   X(maximum_edge_visits_t, maximum_edge_visits, maximum_edge_visits)          \
   X(changed_vertices_t, changed_vertices, changed_vertices)                    \
-  X(frozen_vertex_gradation_ratio_t, frozen_vertex_gradation_ratio, frozen_vertex_gradation_ratio)
+  X(frozen_vertex_gradation_ratio_t, frozen_vertex_gradation_ratio, frozen_vertex_gradation_ratio) \
+  X(validate_input_t, validate_input, validate_input)
 
 #define CGAL_MESH_GRADATION_DECLARE_TAG(X, Y, Z) enum X { Y };
 CGAL_MESH_GRADATION_PARAMETER_LIST(CGAL_MESH_GRADATION_DECLARE_TAG)

@@ -196,12 +196,17 @@ public:
     return v;
   }
 
-  /// A section's entry count.
+  /// A section's entry count. Each entry takes at least one byte, so a count
+  /// above the number of bytes left is refused before anything is allocated
+  /// for it (a fuzzed count of 9e8 vertices asked for 2.6 GB).
   std::size_t count(const std::string& section)
   {
     const long long n = integer("the number of entries of " + section);
     if(n < 0)
       fail(last_line_, "the count of " + section + " is negative");
+    if(std::size_t(n) > data_.size() - pos_)
+      fail(last_line_, "the count of " + section + " (" + std::to_string(n) + ") is larger than the rest of the file can hold"
+                       " (truncated file?)");
     return std::size_t(n);
   }
 

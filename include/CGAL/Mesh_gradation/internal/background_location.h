@@ -94,25 +94,28 @@ class Start_grid
 {
 public:
   typedef typename Triangulation::Cell_handle Cell_handle;
-  static constexpr int resolution = 16;
-
   Start_grid() = default;
   explicit Start_grid(const Triangulation& tr)
   {
     if(tr.dimension() < 3)
       return;
+    // About 8 background vertices per grid cell, from 16^3 to 128^3 cells, so
+    // that walks stay short on large backgrounds (a 16^3 grid on 930 000
+    // vertices left 3.4 us per query in random order).
+    resolution_ = int(std::lround(std::cbrt(double(tr.number_of_vertices()) / 8)));
+    resolution_ = resolution_ < 16 ? 16 : (resolution_ > 128 ? 128 : resolution_);
     box_ = CGAL::Bbox_3();
     for(auto v : tr.finite_vertex_handles())
       box_ += v->point().bbox();
-    cells_.resize(resolution * resolution * resolution);
+    cells_.resize(std::size_t(resolution_) * std::size_t(resolution_) * std::size_t(resolution_));
     Cell_handle previous;
-    for(int k = 0; k < resolution; ++k)
-      for(int j = 0; j < resolution; ++j)
-        for(int i = 0; i < resolution; ++i) {
+    for(int k = 0; k < resolution_; ++k)
+      for(int j = 0; j < resolution_; ++j)
+        for(int i = 0; i < resolution_; ++i) {
           const typename Triangulation::Point center(coordinate(i + 0.5, 0), coordinate(j + 0.5, 1),
                                                      coordinate(k + 0.5, 2));
           previous = tr.locate(center, previous);
-          cells_[std::size_t((k * resolution + j) * resolution + i)] = previous;
+          cells_[std::size_t((k * resolution_ + j) * resolution_ + i)] = previous;
         }
   }
 
@@ -124,18 +127,19 @@ public:
       return Cell_handle();
     const int i = index(CGAL::to_double(p.x()), 0), j = index(CGAL::to_double(p.y()), 1),
               k = index(CGAL::to_double(p.z()), 2);
-    return cells_[std::size_t((k * resolution + j) * resolution + i)];
+    return cells_[std::size_t((k * resolution_ + j) * resolution_ + i)];
   }
 
 private:
+  int resolution_ = 16;
   double coordinate(double t, int axis) const
   {
-    return box_.min(axis) + (box_.max(axis) - box_.min(axis)) * t / resolution;
+    return box_.min(axis) + (box_.max(axis) - box_.min(axis)) * t / resolution_;
   }
   int index(double x, int axis) const
   {
-    const double t = (x - box_.min(axis)) / (box_.max(axis) - box_.min(axis)) * resolution;
-    return t >= resolution ? resolution - 1 : (t > 0 ? int(t) : 0); // also NaN -> 0
+    const double t = (x - box_.min(axis)) / (box_.max(axis) - box_.min(axis)) * resolution_;
+    return t >= resolution_ ? resolution_ - 1 : (t > 0 ? int(t) : 0); // also NaN -> 0
   }
 
   CGAL::Bbox_3 box_;

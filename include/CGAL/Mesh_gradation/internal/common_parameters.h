@@ -7,6 +7,7 @@
 #define CGAL_MESH_GRADATION_INTERNAL_COMMON_PARAMETERS_H
 
 #include <CGAL/Mesh_gradation/Invalid_input_error.h>
+#include <CGAL/Mesh_gradation/internal/Graph_snapshot.h>
 #include <CGAL/Mesh_gradation/internal/error_messages.h>
 #include <CGAL/Mesh_gradation/parameters.h>
 
@@ -17,9 +18,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <iterator>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -37,6 +40,113 @@ template <class Visitor, class Default>
 Visitor& visitor_or(Visitor& visitor, Default&)
 {
   return visitor;
+}
+
+/// `validate_input(bool)`, default `true`: whether the per-vertex checks run
+/// (values of the field and of the per-vertex maps, keys of associative maps).
+/// Parameters (gamma0, tolerances) and the graph's points are always checked.
+template <class NamedParameters>
+bool validation_enabled(const NamedParameters& np)
+{
+  return CGAL::parameters::choose_parameter(
+    CGAL::parameters::get_parameter(np, Mesh_gradation::internal_np::validate_input), true);
+}
+
+// ---------------------------------------------------------------- associative maps
+//
+// Reading a `boost::associative_property_map` at a missing key inserts a
+// value-initialised entry into the caller's container (std::map::operator[]):
+// the caller's map would change, and the gradation would read 0 (or an
+// uninitialised Eigen matrix). A `boost::const_associative_property_map`
+// dereferences `end()`. Both are detected before anything is read: the
+// container is reached through the map's only member (both classes are
+// standard-layout, so the object and that pointer are pointer-interconvertible).
+
+template <class Map>
+struct Associative_map_container
+{
+  static constexpr bool value = false;
+};
+template <class C>
+struct Associative_map_container<boost::associative_property_map<C> >
+{
+  static constexpr bool value = std::is_standard_layout<boost::associative_property_map<C> >::value &&
+                                sizeof(boost::associative_property_map<C>) == sizeof(C*);
+  static const C* container(const boost::associative_property_map<C>& map)
+  {
+    C* c;
+    std::memcpy(static_cast<void*>(&c), static_cast<const void*>(&map), sizeof(C*));
+    return c;
+  }
+};
+template <class C>
+struct Associative_map_container<boost::const_associative_property_map<C> >
+{
+  static constexpr bool value = std::is_standard_layout<boost::const_associative_property_map<C> >::value &&
+                                sizeof(boost::const_associative_property_map<C>) == sizeof(const C*);
+  static const C* container(const boost::const_associative_property_map<C>& map)
+  {
+    const C* c;
+    std::memcpy(static_cast<void*>(&c), static_cast<const void*>(&map), sizeof(const C*));
+    return c;
+  }
+};
+
+/// Throws if `map` is an associative property map that lacks one of `vertices`.
+/// `position_of(i)` gives the coordinates of the i-th vertex, or an empty vector.
+template <class Map, class Vertices, class PositionOf>
+void check_keys_present(const Map& map, const Vertices& vertices, const char* parameter,
+                        const char* function_name, const PositionOf& position_of)
+{
+  if constexpr(Associative_map_container<Map>::value) {
+    const auto* c = Associative_map_container<Map>::container(map);
+    if(c == nullptr)
+      throw Invalid_input_error(std::string(function_name) + ": " + parameter +
+                                  " is a default-constructed associative property map (no container)",
+                                parameter);
+    std::size_t i = 0;
+    for(const auto& v : vertices) {
+      if(c->find(v) == c->end()) {
+        const std::vector<double> xyz = position_of(i);
+        std::string where = "vertex " + std::to_string(i);
+        if(!xyz.empty()) {
+          where += " at (";
+          for(std::size_t k = 0; k < xyz.size(); ++k)
+            where += (k ? ", " : "") + describe_value(xyz[k]);
+          where += ")";
+        }
+        throw Invalid_input_error(std::string(function_name) + ": " + where + " has no entry in " + parameter +
+                                    " (an associative property map must hold every vertex; reading a missing "
+                                    "key would insert one into the caller's container)",
+                                  parameter, i, xyz);
+      }
+      ++i;
+    }
+  } else {
+    (void)map, (void)vertices, (void)parameter, (void)function_name, (void)position_of;
+  }
+}
+
+/// The same for a per-vertex map, once the snapshot is taken (positions known).
+template <class Snapshot, class Map>
+void check_keys_present(const Snapshot& s, const Map& map, const char* parameter, const char* function_name)
+{
+  check_keys_present(map, s.vertices, parameter, function_name, [&](std::size_t i) {
+    return std::vector<double>(s.graph.position[i].begin(), s.graph.position[i].end());
+  });
+}
+
+/// The point map, before the snapshot reads it (no position is known yet).
+template <class Graph, class NamedParameters>
+void check_point_map_keys(const Graph& g, const NamedParameters& np, const char* function_name)
+{
+  typedef Graph_parameters<Graph, NamedParameters> Parameters;
+  typedef decltype(Parameters::vertex_point_map(g, np)) Vertex_point_map;
+  if constexpr(Associative_map_container<std::decay_t<Vertex_point_map> >::value)
+    check_keys_present(Parameters::vertex_point_map(g, np), Parameters::Traits::vertices(g), "vertex_point_map",
+                       function_name, [](std::size_t) { return std::vector<double>(); });
+  else
+    (void)g, (void)np, (void)function_name;
 }
 
 /// A ratio parameter, checked: finite and > 1.
@@ -59,14 +169,17 @@ double checked_gradation_ratio(const NamedParameters& np, const char* function_n
 }
 
 /// ln(gamma) of each vertex from a vertex_gradation_ratio_map, checked.
+/// Without validation the values are taken as they are.
 template <class Snapshot, class RatioMap>
 std::vector<double> checked_vertex_log_ratios(const Snapshot& s, const RatioMap& ratios,
-                                              const char* function_name)
+                                              const char* function_name, bool validate = true)
 {
+  if(validate)
+    check_keys_present(s, ratios, "vertex_gradation_ratio_map", function_name);
   std::vector<double> log_ratio(s.number_of_vertices());
   for(std::size_t i = 0; i < log_ratio.size(); ++i) {
     const double gamma = CGAL::to_double(get(ratios, s.vertices[i]));
-    if(!(gamma > 1.) || !std::isfinite(gamma))
+    if(validate && (!(gamma > 1.) || !std::isfinite(gamma)))
       throw Invalid_input_error(std::string(function_name) + ": " +
                                   describe_vertex(i, s.graph.position[i]) +
                                   " has gradation ratio " + describe_value(gamma) +
@@ -80,12 +193,15 @@ std::vector<double> checked_vertex_log_ratios(const Snapshot& s, const RatioMap&
 
 /// One flag per vertex from a vertex_is_frozen_map, or none.
 template <class Snapshot, class NamedParameters>
-std::vector<unsigned char> frozen_flags(const Snapshot& s, const NamedParameters& np)
+std::vector<unsigned char> frozen_flags(const Snapshot& s, const NamedParameters& np,
+                                        const char* function_name = "CGAL::Mesh_gradation")
 {
   std::vector<unsigned char> frozen;
   if constexpr(!CGAL::parameters::is_default_parameter<
                  NamedParameters, Mesh_gradation::internal_np::vertex_is_frozen_t>::value) {
     const auto frozen_map = CGAL::parameters::get_parameter(np, Mesh_gradation::internal_np::vertex_is_frozen);
+    if(validation_enabled(np))
+      check_keys_present(s, frozen_map, "vertex_is_frozen_map", function_name);
     frozen.resize(s.number_of_vertices());
     for(std::size_t i = 0; i < frozen.size(); ++i)
       frozen[i] = get(frozen_map, s.vertices[i]) ? 1 : 0;

@@ -71,6 +71,7 @@ struct Worklist_result
 {
   bool converged = true;
   std::size_t edge_visits = 0;
+  std::size_t stalled_edges = 0;
 };
 
 /// Grades `values` in place with `law`. `rate(u, v)` gives ln(gamma0) of an
@@ -109,7 +110,10 @@ Worklist_result run_worklist(const Edge_graph<Dimension>& g, const Edge_table& e
   // A ring buffer holds each edge at most once: capacity m suffices.
   // (Wrap-around by comparison: a division per push and pop costs more than the test.)
   std::vector<std::uint32_t> queue(m);
+  // Per edge: 0 idle, 1 queued, 2 stalled (its last visit asked for a change
+  // that left both values as they were, bit for bit).
   std::vector<unsigned char> queued(m, 0);
+  std::size_t stalled = 0;
   std::size_t head = 0, tail = 0, count = 0;
   for(std::size_t e = 0; e < m; ++e)
     if(changed.empty() || changed[edges.first[e]] || changed[edges.second[e]]) {
@@ -121,7 +125,8 @@ Worklist_result run_worklist(const Edge_graph<Dimension>& g, const Edge_table& e
   const auto enqueue_edges_of = [&](std::uint32_t w) {
     for(std::size_t a = g.row_begin[w]; a < g.row_begin[w + 1]; ++a) {
       const std::uint32_t e = edges.arc_edge[a];
-      if(!queued[e]) {
+      if(queued[e] != 1) {
+        stalled -= queued[e] == 2;
         queued[e] = 1;
         queue[tail] = e;
         if(++tail == m)
@@ -154,7 +159,22 @@ Worklist_result run_worklist(const Edge_graph<Dimension>& g, const Edge_table& e
     const bool q_frozen = !frozen.empty() && frozen[q];
     const Vertex_view<Metric, Cache> vp{values[p], cache_of(p), p, p_frozen};
     const Vertex_view<Metric, Cache> vq{values[q], cache_of(q), q, q_frozen};
-    const unsigned outcome = law(view, vp, vq, new_p, new_q, settings);
+    unsigned outcome = law(view, vp, vq, new_p, new_q, settings);
+    // A result equal to the current value bit for bit changes nothing, and
+    // visiting the edge again would give it again: with extreme anisotropy,
+    // rounding can make a law ask for a reduction that its never-coarser
+    // intersection cannot make (found by fuzzing: one edge visited until the
+    // cap). The edge is set aside as stalled; the run reports `converged ==
+    // false` unless a later change of an end brings it back and it settles.
+    const unsigned asked = outcome;
+    if((outcome & first_end_changed) && new_p == values[p])
+      outcome &= ~first_end_changed;
+    if((outcome & second_end_changed) && new_q == values[q])
+      outcome &= ~second_end_changed;
+    if(asked != no_change && outcome == no_change) {
+      queued[e] = 2;
+      ++stalled;
+    }
     if(outcome & first_end_changed) {
       values[p] = new_p;
       cache[p] = law.make_cache(values[p], settings);
@@ -171,6 +191,9 @@ Worklist_result run_worklist(const Edge_graph<Dimension>& g, const Edge_table& e
     }
   }
   on_progress(result.edge_visits, count);
+  result.stalled_edges = stalled;
+  if(stalled > 0)
+    result.converged = false;
   return result;
 }
 

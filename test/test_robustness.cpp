@@ -1,0 +1,962 @@
+// Copyright (c) 2026 The Mesh_gradation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Robustness (issue 7): input validation and the validate_input switch, each
+// bad-input case leaving the caller's whole map unchanged; extreme but valid
+// input (aspect ratios to 1e8, nearly and exactly equal eigenvalues, far
+// coordinates, zero-length edges, disconnected graphs, isolated vertices, a
+// single vertex, an empty graph), each checked against the ALGORITHM.md
+// section 6 invariants; termination of the literal mode, determinism, and the
+// dependence of tensor results on the vertex order.
+
+#include "test_harness.h"
+#include "tensor_helpers.h"
+#include "graph_helpers.h"
+#include "fuzz/invariant_checks.h"
+
+#include <CGAL/Mesh_gradation.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/property_map/property_map.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace MG = CGAL::Mesh_gradation;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_2 Point_2;
+typedef K::Point_3 Point_3;
+typedef boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS> Graph;
+typedef MG::Eigen_metric_kernel<double, 2> K2;
+typedef MG::Eigen_metric_kernel<double, 3> K3;
+using tensor_helpers::metric_from;
+using tensor_helpers::random_rotation;
+using tensor_helpers::rotation_2;
+
+namespace {
+
+const double nan_value = std::numeric_limits<double>::quiet_NaN();
+const double inf_value = std::numeric_limits<double>::infinity();
+
+template <class F>
+MG::Invalid_input_error expect_error(F&& f, bool& thrown)
+{
+  thrown = false;
+  try {
+    f();
+  } catch(const MG::Invalid_input_error& e) {
+    thrown = true;
+    return e;
+  }
+  return MG::Invalid_input_error("", "");
+}
+
+// Bitwise equality (NaN == NaN, -0 != +0): "the caller's map unchanged".
+template <class T>
+bool same_bits(const T& a, const T& b)
+{
+  return std::memcmp(static_cast<const void*>(&a), static_cast<const void*>(&b), sizeof(T)) == 0;
+}
+template <class Key, class T>
+bool same_map(const std::map<Key, T>& a, const std::map<Key, T>& b)
+{
+  if(a.size() != b.size())
+    return false;
+  for(auto i = a.begin(), j = b.begin(); i != a.end(); ++i, ++j)
+    if(i->first != j->first || !same_bits(i->second, j->second))
+      return false;
+  return true;
+}
+template <class T>
+bool same_vector(const std::vector<T>& a, const std::vector<T>& b)
+{
+  if(a.size() != b.size())
+    return false;
+  for(std::size_t i = 0; i < a.size(); ++i)
+    if(!same_bits(a[i], b[i]))
+      return false;
+  return true;
+}
+
+// ---------------------------------------------------------------- a tensor case and its invariants
+
+template <int D>
+struct Types;
+template <>
+struct Types<2>
+{
+  typedef Point_2 Point;
+  typedef K2 Kernel;
+  static Point point(const Eigen::Vector2d& x) { return Point(x[0], x[1]); }
+};
+template <>
+struct Types<3>
+{
+  typedef Point_3 Point;
+  typedef K3 Kernel;
+  static Point point(const Eigen::Vector3d& x) { return Point(x[0], x[1], x[2]); }
+};
+
+template <int D>
+struct Tensor_case
+{
+  typedef Eigen::Matrix<double, D, 1> Vector;
+  typedef Eigen::Matrix<double, D, D> Metric;
+  typedef typename Types<D>::Point Point;
+  std::vector<Vector> x;
+  std::vector<std::pair<std::size_t, std::size_t> > edges;
+  std::vector<Metric> M0;
+
+  Graph graph() const
+  {
+    Graph g(x.size());
+    for(const auto& e : edges)
+      boost::add_edge(e.first, e.second, g);
+    return g;
+  }
+  std::vector<Point> points() const
+  {
+    std::vector<Point> p;
+    for(const Vector& v : x)
+      p.push_back(Types<D>::point(v));
+    return p;
+  }
+};
+
+struct Run_options
+{
+  double gamma0 = 1.5;
+  bool never_coarser = true;
+  std::size_t cap = 0; // 0: the default
+};
+
+template <int D>
+MG::Gradation_report grade(const Tensor_case<D>& c, std::vector<Eigen::Matrix<double, D, D> >& M,
+                           const Run_options& o = Run_options())
+{
+  const Graph g = c.graph();
+  const auto pts = c.points();
+  const auto np = MG::parameters::vertex_point_map(graph_helpers::point_map(pts, g))
+                    .gradation_ratio(o.gamma0)
+                    .never_coarser(o.never_coarser);
+  if(o.cap)
+    return MG::grade_metric_field(g, graph_helpers::vector_map(M, g), np.maximum_edge_visits(o.cap));
+  return MG::grade_metric_field(g, graph_helpers::vector_map(M, g), np);
+}
+
+// The section 6 invariants of a default-mode run: converged, finite SPD,
+// never coarser, the law's own gamma0 bound on every edge, idempotent (bit for
+// bit), and bit-identical on a second run. Returns the graded field.
+template <int D>
+std::vector<Eigen::Matrix<double, D, D> > check_invariants(const Tensor_case<D>& c, double gamma0 = 1.5,
+                                                           double coarsening_tolerance = 1e-9)
+{
+  typedef Eigen::Matrix<double, D, D> Metric;
+  std::vector<Metric> M = c.M0;
+  Run_options o;
+  o.gamma0 = gamma0;
+  const MG::Gradation_report r = grade(c, M, o);
+  CHECK(r.converged);
+  CHECK(r.number_of_vertices == c.x.size());
+  std::size_t not_spd = 0, coarser = 0;
+  for(std::size_t i = 0; i < M.size(); ++i) {
+    not_spd += !invariant_checks::is_finite_spd(M[i]);
+    coarser += !(invariant_checks::worst_coarsening(c.M0[i], M[i]) > -coarsening_tolerance);
+  }
+  CHECK(not_spd == 0);
+  CHECK(coarser == 0);
+  const MG::Seed_gradation_law<typename Types<D>::Kernel> law;
+  CHECK(invariant_checks::law_bound_violations(law, c.x, c.edges, M, gamma0) == 0);
+  if constexpr(D == 2) {
+    // The seed law's measure, explicitly: ln gamma along the paired directions.
+    std::size_t above = 0;
+    for(const auto& e : c.edges) {
+      const std::size_t p = (std::min)(e.first, e.second), q = (std::max)(e.first, e.second);
+      const double L = (c.x[q] - c.x[p]).norm();
+      if(p == q || L == 0)
+        continue;
+      const double slack = 1e-9 * invariant_checks::largest_size_2(M[p], M[q]) / L;
+      above += invariant_checks::seed_law_log_gamma_2(M[p], M[q], true, L) > std::log(gamma0) + slack;
+    }
+    CHECK(above == 0);
+  }
+  std::vector<Metric> again = M;
+  const MG::Gradation_report r2 = grade(c, again, o);
+  CHECK(r2.modified_vertices == 0 && r2.converged);
+  CHECK(same_vector(again, M));
+  std::vector<Metric> twice = c.M0;
+  grade(c, twice, o);
+  CHECK(same_vector(twice, M));
+  return M;
+}
+
+// A 2D grid of nx x ny vertices, spacing s, with diagonals: a triangulated square.
+Tensor_case<2> grid_2(int nx, int ny, double s, Eigen::Vector2d offset = Eigen::Vector2d::Zero())
+{
+  Tensor_case<2> c;
+  for(int j = 0; j < ny; ++j)
+    for(int i = 0; i < nx; ++i)
+      c.x.push_back(offset + Eigen::Vector2d(i * s, j * s));
+  auto id = [&](int i, int j) { return std::size_t(j * nx + i); };
+  for(int j = 0; j < ny; ++j)
+    for(int i = 0; i < nx; ++i) {
+      if(i + 1 < nx)
+        c.edges.emplace_back(id(i, j), id(i + 1, j));
+      if(j + 1 < ny)
+        c.edges.emplace_back(id(i, j), id(i, j + 1));
+      if(i + 1 < nx && j + 1 < ny)
+        c.edges.emplace_back(id(i, j), id(i + 1, j + 1));
+    }
+  return c;
+}
+
+Tensor_case<3> delaunay_3(int n, unsigned seed)
+{
+  const auto dt = graph_helpers::random_delaunay_3(n, seed);
+  Tensor_case<3> c;
+  for(const Point_3& p : dt.points)
+    c.x.emplace_back(p.x(), p.y(), p.z());
+  c.edges = dt.edges;
+  return c;
+}
+
+std::vector<Eigen::Matrix3d> random_ellipsoids(std::size_t n, unsigned seed, double spread = 20)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Eigen::Matrix3d> M;
+  for(std::size_t i = 0; i < n; ++i) {
+    const double h = 0.02 + 0.2 * u(rng);
+    M.push_back(metric_from<3>(random_rotation(rng), Eigen::Vector3d(h, h * (1 + 4 * u(rng)), h * (1 + spread * u(rng)))));
+  }
+  return M;
+}
+
+// The chain of figure 12, 2D.
+struct Chain_2
+{
+  Graph g{5};
+  std::vector<Point_2> points{Point_2(0, 0), Point_2(0.3, 0), Point_2(0.6, 0), Point_2(0.9, 0), Point_2(1.2, 0)};
+  Chain_2()
+  {
+    for(std::size_t i = 0; i < 4; ++i)
+      boost::add_edge(i, i + 1, g);
+  }
+  auto point_map() const { return graph_helpers::point_map(points, g); }
+};
+
+Eigen::Matrix2d diag_2(double hx, double hy) { return Eigen::Vector2d(1 / (hx * hx), 1 / (hy * hy)).asDiagonal(); }
+
+} // namespace
+
+// ================================================================ 1. validation
+
+TEST_CASE("associative maps missing a vertex: sizes, metrics, ratios, frozen flags, points; the container unchanged")
+{
+  const Chain_2 chain;
+  // Sizes: a std::map-backed associative_property_map without vertex 3.
+  {
+    std::map<std::size_t, double> h{{0, 0.2}, {1, 1.}, {2, 1.}, {4, 1.}};
+    const auto before = h;
+    bool thrown;
+    const auto e = expect_error([&] {
+      MG::grade_size_field(chain.g, boost::make_assoc_property_map(h),
+                           MG::parameters::vertex_point_map(chain.point_map()).gradation_ratio(3.));
+    }, thrown);
+    CHECK(thrown);
+    CHECK(e.parameter() == "sizes");
+    CHECK(e.vertex_index() == 3);
+    CHECK(e.position().size() == 2 && e.position()[0] == 0.9 && e.position()[1] == 0);
+    CHECK(std::string(e.what()).find("vertex 3 at (0.9") != std::string::npos);
+    CHECK(std::string(e.what()).find("no entry in sizes") != std::string::npos);
+    CHECK(same_map(h, before)); // no key inserted, nothing written
+    // With every key the same map grades as a vector map does.
+    h[3] = 1.;
+    const auto r = MG::grade_size_field(chain.g, boost::make_assoc_property_map(h),
+                                        MG::parameters::vertex_point_map(chain.point_map()).gradation_ratio(3.));
+    CHECK(r.modified_vertices == 2 && h.size() == 5);
+    CHECK_CLOSE(h[1], 0.2 + 0.3 * std::log(3.), 1e-15);
+  }
+  // Metrics (2D tensors) without vertex 0.
+  {
+    std::map<std::size_t, Eigen::Matrix2d> M;
+    for(std::size_t i = 1; i < 5; ++i)
+      M[i] = diag_2(0.1 * double(i), 0.05);
+    const auto before = M;
+    bool thrown;
+    const auto e = expect_error([&] {
+      MG::grade_metric_field(chain.g, boost::make_assoc_property_map(M), MG::parameters::vertex_point_map(chain.point_map()));
+    }, thrown);
+    CHECK(thrown);
+    CHECK(e.parameter() == "metrics");
+    CHECK(e.vertex_index() == 0);
+    CHECK(e.position().size() == 2 && e.position()[0] == 0);
+    CHECK(same_map(M, before));
+  }
+  // Per-vertex ratios (a const associative map, which would dereference end()) and frozen flags.
+  {
+    std::map<std::size_t, Eigen::Matrix2d> M;
+    for(std::size_t i = 0; i < 5; ++i)
+      M[i] = diag_2(0.1 + 0.2 * double(i), 0.05);
+    const auto before = M;
+    const std::map<std::size_t, double> ratios{{0, 2.}, {1, 2.}, {3, 2.}, {4, 2.}};
+    bool thrown;
+    auto e = expect_error([&] {
+      MG::grade_metric_field(chain.g, boost::make_assoc_property_map(M),
+                             MG::parameters::vertex_point_map(chain.point_map())
+                               .vertex_gradation_ratio_map(boost::make_assoc_property_map(ratios)));
+    }, thrown);
+    CHECK(thrown);
+    CHECK(e.parameter() == "vertex_gradation_ratio_map");
+    CHECK(e.vertex_index() == 2);
+    CHECK(same_map(M, before));
+    std::map<std::size_t, bool> frozen{{0, true}, {1, false}, {2, false}, {3, false}};
+    const auto frozen_before = frozen;
+    e = expect_error([&] {
+      MG::grade_metric_field(chain.g, boost::make_assoc_property_map(M),
+                             MG::parameters::vertex_point_map(chain.point_map())
+                               .vertex_is_frozen_map(boost::make_assoc_property_map(frozen)));
+    }, thrown);
+    CHECK(thrown);
+    CHECK(e.parameter() == "vertex_is_frozen_map");
+    CHECK(e.vertex_index() == 4);
+    CHECK(same_map(M, before));
+    CHECK(frozen == frozen_before);
+    std::map<std::size_t, double> h{{0, 0.2}, {1, 1.}, {2, 1.}, {3, 1.}, {4, 1.}};
+    const auto h_before = h;
+    e = expect_error([&] {
+      MG::grade_size_field(chain.g, boost::make_assoc_property_map(h),
+                           MG::parameters::vertex_point_map(chain.point_map())
+                             .vertex_is_frozen_map(boost::make_assoc_property_map(frozen)));
+    }, thrown);
+    CHECK(thrown && e.parameter() == "vertex_is_frozen_map");
+    CHECK(same_map(h, h_before));
+  }
+  // Points: an associative point map without vertex 1 (the index is known, the position is not).
+  {
+    std::map<std::size_t, Point_2> points{{0, Point_2(0, 0)}, {2, Point_2(0.6, 0)}, {3, Point_2(0.9, 0)}, {4, Point_2(1.2, 0)}};
+    const std::size_t keys = points.size();
+    std::vector<double> h{0.2, 1, 1, 1, 1};
+    bool thrown;
+    const auto e = expect_error([&] {
+      MG::grade_size_field(chain.g, boost::make_iterator_property_map(h.begin(), get(boost::vertex_index, chain.g)),
+                           MG::parameters::vertex_point_map(boost::make_assoc_property_map(points)));
+    }, thrown);
+    CHECK(thrown);
+    CHECK(e.parameter() == "vertex_point_map");
+    CHECK(e.vertex_index() == 1);
+    CHECK(e.position().empty());
+    CHECK(points.size() == keys);
+    CHECK(h == std::vector<double>({0.2, 1, 1, 1, 1}));
+  }
+  // A default-constructed associative map (no container) is an error, not a crash.
+  {
+    std::vector<double> h{0.2, 1, 1, 1, 1};
+    bool thrown;
+    const auto e = expect_error([&] {
+      MG::grade_size_field(chain.g, boost::make_iterator_property_map(h.begin(), get(boost::vertex_index, chain.g)),
+                           MG::parameters::vertex_point_map(chain.point_map())
+                             .vertex_gradation_ratio_map(boost::associative_property_map<std::map<std::size_t, double> >()));
+    }, thrown);
+    CHECK(thrown && e.parameter() == "vertex_gradation_ratio_map" && !e.has_vertex());
+  }
+}
+
+TEST_CASE("tensors: symmetric within 1e-10 relative (at any scale), positive definite, finite; whole map unchanged")
+{
+  const Chain_2 chain;
+  std::map<std::size_t, Eigen::Matrix2d> good;
+  for(std::size_t i = 0; i < 5; ++i)
+    good[i] = metric_from<2>(rotation_2(17. * double(i)), Eigen::Vector2d(0.1 + 0.2 * double(i), 0.05));
+  const auto run = [&](std::map<std::size_t, Eigen::Matrix2d>& M, bool validate) {
+    return MG::grade_metric_field(chain.g, boost::make_assoc_property_map(M),
+                                  MG::parameters::vertex_point_map(chain.point_map()).validate_input(validate));
+  };
+  // The tolerance is relative to the norm: at a scale of 1e12 an asymmetry of
+  // 1e-3 (1e-15 relative) passes, one of 1e-9 relative fails; likewise at 1e-12.
+  for(double scale : {1e12, 1., 1e-12}) {
+    std::map<std::size_t, Eigen::Matrix2d> M = good;
+    for(auto& kv : M)
+      kv.second *= scale;
+    M[2](0, 1) *= 1 + 1e-13;
+    std::map<std::size_t, Eigen::Matrix2d> ok = M;
+    CHECK(run(ok, true).converged); // accepted (symmetrized; an unmodified vertex keeps the caller's value)
+    for(const auto& kv : ok)
+      CHECK(invariant_checks::is_finite_spd(K2::symmetrized(kv.second)));
+    M[2](0, 1) += 1e-9 * M[2].norm();
+    const auto before = M;
+    bool thrown;
+    const auto e = expect_error([&] { run(M, true); }, thrown);
+    CHECK(thrown);
+    CHECK(e.parameter() == "metrics" && e.vertex_index() == 2);
+    CHECK(e.position().size() == 2 && e.position()[0] == 0.6);
+    CHECK(std::string(e.what()).find("is not symmetric") != std::string::npos);
+    CHECK(same_map(M, before));
+  }
+  // Not positive definite: indefinite, semi-definite, negative definite, -0 on the diagonal; non-finite.
+  Eigen::Matrix2d indefinite = diag_2(1, 1);
+  indefinite(1, 1) = -1e-300;
+  Eigen::Matrix2d semi;
+  semi << 1, 1, 1, 1;
+  const Eigen::Matrix2d negative = -diag_2(1, 2);
+  Eigen::Matrix2d minus_zero = diag_2(1, 1);
+  minus_zero(1, 1) = -0.0;
+  Eigen::Matrix2d with_inf = diag_2(1, 1);
+  with_inf(0, 1) = with_inf(1, 0) = inf_value;
+  Eigen::Matrix2d with_nan = diag_2(1, 1);
+  with_nan(0, 0) = nan_value;
+  const std::vector<std::pair<Eigen::Matrix2d, const char*> > bad{
+    {indefinite, "not positive definite"}, {semi, "not positive definite"}, {negative, "not positive definite"},
+    {minus_zero, "not positive definite"}, {with_inf, "non-finite"}, {with_nan, "non-finite"}};
+  for(const auto& b : bad) {
+    std::map<std::size_t, Eigen::Matrix2d> M = good;
+    M[4] = b.first;
+    const auto before = M;
+    bool thrown;
+    const auto e = expect_error([&] { run(M, true); }, thrown);
+    CHECK(thrown);
+    CHECK(e.parameter() == "metrics" && e.vertex_index() == 4);
+    CHECK(e.position().size() == 2 && e.position()[0] == 1.2);
+    CHECK(std::string(e.what()).find(b.second) != std::string::npos);
+    CHECK(std::string(e.what()).find("vertex 4 at (1.2, 0)") != std::string::npos);
+    CHECK(same_map(M, before));
+  }
+  // Valid although extreme: a denormal eigenvalue (size 1e160), a size of 1e150 next to 1e-3.
+  std::map<std::size_t, Eigen::Matrix2d> M = good;
+  M[1] = Eigen::Vector2d(1, 1e-320).asDiagonal();
+  M[3] = metric_from<2>(rotation_2(30), Eigen::Vector2d(1e150, 1e-3));
+  const auto r = run(M, true);
+  CHECK(r.converged && r.modified_vertices > 0);
+  for(const auto& kv : M)
+    CHECK(invariant_checks::is_finite_spd(kv.second));
+}
+
+TEST_CASE("gamma0 and per-vertex ratios for tensors: finite and > 1, named; whole map unchanged")
+{
+  const Chain_2 chain;
+  std::vector<Eigen::Matrix2d> good;
+  for(std::size_t i = 0; i < 5; ++i)
+    good.push_back(metric_from<2>(rotation_2(17. * double(i)), Eigen::Vector2d(0.1 + 0.2 * double(i), 0.05)));
+  const auto vim = get(boost::vertex_index, chain.g);
+  for(double gamma0 : {1., std::nextafter(1., 0.), 0., -1.5, nan_value, inf_value, -inf_value}) {
+    std::vector<Eigen::Matrix2d> M = good;
+    bool thrown;
+    const auto e = expect_error([&] {
+      MG::grade_metric_field(chain.g, boost::make_iterator_property_map(M.begin(), vim),
+                             MG::parameters::vertex_point_map(chain.point_map()).gradation_ratio(gamma0));
+    }, thrown);
+    CHECK(thrown && e.parameter() == "gradation_ratio" && !e.has_vertex());
+    CHECK(same_vector(M, good));
+  }
+  // A ratio map value of exactly 1, below 1, NaN, infinite: the vertex is named.
+  for(double bad : {1., 0.5, nan_value, inf_value}) {
+    std::vector<Eigen::Matrix2d> M = good;
+    std::vector<double> ratio{2., 2., 2., bad, 2.};
+    bool thrown;
+    const auto e = expect_error([&] {
+      MG::grade_metric_field(chain.g, boost::make_iterator_property_map(M.begin(), vim),
+                             MG::parameters::vertex_point_map(chain.point_map())
+                               .vertex_gradation_ratio_map(boost::make_iterator_property_map(ratio.begin(), vim)));
+    }, thrown);
+    CHECK(thrown && e.parameter() == "vertex_gradation_ratio_map" && e.vertex_index() == 3);
+    CHECK(e.position().size() == 2 && e.position()[0] == 0.9);
+    CHECK(same_vector(M, good));
+  }
+  // Non-finite points for tensors.
+  for(double bad : {nan_value, inf_value}) {
+    Chain_2 c;
+    c.points[1] = Point_2(0.3, bad);
+    std::vector<Eigen::Matrix2d> M = good;
+    bool thrown;
+    const auto e = expect_error([&] {
+      MG::grade_metric_field(c.g, boost::make_iterator_property_map(M.begin(), vim),
+                             MG::parameters::vertex_point_map(c.point_map()));
+    }, thrown);
+    CHECK(thrown && e.parameter() == "vertex_point_map" && e.vertex_index() == 1);
+    CHECK(same_vector(M, good));
+  }
+  // The smallest ratio above 1 is valid: growth ~2.2e-16 L, the result is finite and graded.
+  std::vector<Eigen::Matrix2d> M = good;
+  const auto r = MG::grade_metric_field(chain.g, boost::make_iterator_property_map(M.begin(), vim),
+                                        MG::parameters::vertex_point_map(chain.point_map())
+                                          .gradation_ratio(std::nextafter(1., 2.)));
+  CHECK(r.converged);
+  for(const auto& X : M)
+    CHECK(invariant_checks::is_finite_spd(X));
+}
+
+TEST_CASE("validate_input(false) skips the per-vertex checks; on valid input the result is the same bit for bit")
+{
+  // Valid input: identical results with and without validation (tensors and sizes).
+  auto c = delaunay_3(300, 3);
+  c.M0 = random_ellipsoids(c.x.size(), 4);
+  const Graph g = c.graph();
+  const auto pts = c.points();
+  std::vector<Eigen::Matrix3d> on = c.M0, off = c.M0;
+  const auto np = MG::parameters::vertex_point_map(graph_helpers::point_map(pts, g)).gradation_ratio(1.4);
+  const auto r_on = MG::grade_metric_field(g, graph_helpers::vector_map(on, g), np.validate_input(true));
+  const auto r_off = MG::grade_metric_field(g, graph_helpers::vector_map(off, g), np.validate_input(false));
+  CHECK(same_vector(on, off));
+  CHECK(r_on.edge_visits == r_off.edge_visits && r_on.modified_vertices == r_off.modified_vertices);
+  std::vector<double> h_on(c.x.size()), h_off;
+  for(std::size_t i = 0; i < h_on.size(); ++i)
+    h_on[i] = 0.01 + c.x[i].norm();
+  h_off = h_on;
+  MG::grade_size_field(g, graph_helpers::vector_map(h_on, g), np);
+  MG::grade_size_field(g, graph_helpers::vector_map(h_off, g), np.validate_input(false));
+  CHECK(same_vector(h_on, h_off));
+
+  // Invalid values are not looked at: no exception, no crash (the result is unspecified).
+  const Chain_2 chain;
+  const auto vim = get(boost::vertex_index, chain.g);
+  std::vector<double> h{0.2, 1, -1, 1, 1};
+  CHECK_THROWS(MG::grade_size_field(chain.g, boost::make_iterator_property_map(h.begin(), vim),
+                                    MG::parameters::vertex_point_map(chain.point_map())),
+               MG::Invalid_input_error);
+  MG::grade_size_field(chain.g, boost::make_iterator_property_map(h.begin(), vim),
+                       MG::parameters::vertex_point_map(chain.point_map()).validate_input(false));
+  std::vector<Eigen::Matrix2d> M(5, diag_2(1, 0.1));
+  M[2](0, 1) = 0.3; // not symmetric: symmetrized, not rejected
+  M[0] = diag_2(0.01, 0.01);
+  MG::grade_metric_field(chain.g, boost::make_iterator_property_map(M.begin(), vim),
+                         MG::parameters::vertex_point_map(chain.point_map()).validate_input(false));
+  for(const auto& X : M)
+    CHECK(X.allFinite());
+  // The parameters and the points are still checked without validation.
+  CHECK_THROWS(MG::grade_size_field(chain.g, boost::make_iterator_property_map(h.begin(), vim),
+                                    MG::parameters::vertex_point_map(chain.point_map()).validate_input(false)
+                                      .gradation_ratio(1.)),
+               MG::Invalid_input_error);
+  Chain_2 bad_points;
+  bad_points.points[0] = Point_2(nan_value, 0);
+  CHECK_THROWS(MG::grade_metric_field(bad_points.g, boost::make_iterator_property_map(M.begin(), vim),
+                                      MG::parameters::vertex_point_map(bad_points.point_map()).validate_input(false)),
+               MG::Invalid_input_error);
+}
+
+// ================================================================ 2. extreme but valid input
+
+TEST_CASE("aspect ratios up to 1e8 (sizes 1e-6 to 1e2): axis-aligned and rotated, 2D and 3D")
+{
+  // 2D: a 12 x 12 grid of spacing 1; a boundary layer of sizes (1e2, 1e-6) on the first column.
+  for(double degrees : {0., 90., 30.}) {
+    auto c = grid_2(12, 12, 1.);
+    const Eigen::Matrix2d R = rotation_2(degrees);
+    for(const auto& x : c.x)
+      c.M0.push_back(x[0] == 0 ? metric_from<2>(R, Eigen::Vector2d(1e2, 1e-6))
+                               : metric_from<2>(R, Eigen::Vector2d(1e2, 1e2 * (1 + x[1]))));
+    // A rotated tensor of eigenvalues 1e12 and 1e-4 is stored to ~1e-4 absolute:
+    // the small eigenvalue is barely representable; the input must still be SPD to be valid.
+    bool valid = true;
+    for(const auto& X : c.M0)
+      valid = valid && K2().check(X).empty();
+    if(!valid) {
+      std::cout << "  rotated by " << degrees << " degrees: the input itself is not SPD in double, skipped\n";
+      continue;
+    }
+    const auto M = check_invariants(c, 1.5, 1e-6);
+    // Far from the layer the small size has grown by at most L ln(gamma0) per edge.
+    const auto s = K2().decompose(M[5]);
+    CHECK(s.sizes.minCoeff() >= 1e-6 && s.sizes.minCoeff() <= 1e-6 + 5 * std::log(1.5) * (1 + 1e-9));
+  }
+  // 3D random Delaunay, sizes from 1e-6 to 1e2 along random frames (aspect ratio up to 1e8).
+  auto c = delaunay_3(200, 8);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(0, 1);
+  for(std::size_t i = 0; i < c.x.size(); ++i) {
+    const double small = std::pow(10., -6 + 3 * u(rng));
+    const Eigen::Vector3d h(small, std::pow(10., -6 + 8 * u(rng)), 1e2);
+    c.M0.push_back(metric_from<3>(i % 2 ? Eigen::Matrix3d(random_rotation(rng)) : Eigen::Matrix3d::Identity(), h));
+  }
+  std::size_t invalid = 0;
+  for(auto& X : c.M0)
+    if(!K3().check(X).empty()) {
+      X = metric_from<3>(Eigen::Matrix3d::Identity(), Eigen::Vector3d(1e-6, 1e-2, 1e2));
+      ++invalid;
+    }
+  std::cout << "  3D: " << invalid << " of " << c.M0.size() << " rotated inputs not SPD in double (replaced)\n";
+  check_invariants(c, 1.5, 1e-6);
+}
+
+TEST_CASE("eigenvalues equal to 1e-14 relative and exactly equal (isotropic, spheroid classes)")
+{
+  // 2D: exactly equal (isotropic), 1e-14 apart, 1e-7 apart (below tau = 1e-6), 1e-5 apart.
+  {
+    auto c = grid_2(8, 8, 0.1);
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> u(0, 1);
+    for(std::size_t i = 0; i < c.x.size(); ++i) {
+      const double h = i == 0 ? 0.01 : 0.05 + u(rng);
+      const double gap[] = {0., 1e-14, 1e-7, 1e-5};
+      c.M0.push_back(metric_from<2>(rotation_2(360 * u(rng)), Eigen::Vector2d(h, h * (1 + gap[i % 4]))));
+    }
+    check_invariants(c, 1.3);
+  }
+  // 3D: spheroids (two equal sizes, exactly and 1e-14 apart), isotropic, near-isotropic.
+  {
+    auto c = delaunay_3(250, 12);
+    std::mt19937 rng(13);
+    std::uniform_real_distribution<double> u(0, 1);
+    for(std::size_t i = 0; i < c.x.size(); ++i) {
+      const double h = 0.02 + 0.2 * u(rng);
+      Eigen::Vector3d s;
+      switch(i % 5) {
+        case 0: s = Eigen::Vector3d(h, h, h); break;
+        case 1: s = Eigen::Vector3d(h, h * (1 + 1e-14), h * (1 - 1e-14)); break;
+        case 2: s = Eigen::Vector3d(h, h, 5 * h); break;
+        case 3: s = Eigen::Vector3d(h, h * (1 + 1e-14), 5 * h); break;
+        default: s = Eigen::Vector3d(h, 3 * h, 3 * h * (1 + 1e-14)); break;
+      }
+      c.M0.push_back(metric_from<3>(random_rotation(rng), s));
+    }
+    check_invariants(c, 1.4);
+  }
+}
+
+TEST_CASE("coordinates offset by 1e6: the invariants hold, the result is that of the unshifted field to rounding")
+{
+  auto c = delaunay_3(250, 14);
+  c.M0 = random_ellipsoids(c.x.size(), 15);
+  auto shifted = c;
+  for(auto& x : shifted.x)
+    x += Eigen::Vector3d(1e6, -1e6, 1e6);
+  const auto M = check_invariants(c, 1.4);
+  const auto Ms = check_invariants(shifted, 1.4);
+  // Edge vectors lose ~1e-10 relative to the offset: the results agree closely, not bit for bit.
+  double worst = 0;
+  for(std::size_t i = 0; i < M.size(); ++i)
+    worst = (std::max)(worst, (M[i] - Ms[i]).norm() / M[i].norm());
+  std::cout << "  largest relative difference, offset vs not: " << worst << "\n";
+  CHECK(worst < 1e-6);
+  // 2D too, with sizes.
+  auto g2 = grid_2(10, 10, 0.01, Eigen::Vector2d(1e6, 1e6));
+  for(std::size_t i = 0; i < g2.x.size(); ++i)
+    g2.M0.push_back(metric_from<2>(rotation_2(double(i) * 7), Eigen::Vector2d(i == 0 ? 1e-3 : 0.05, 0.02)));
+  check_invariants(g2, 1.2);
+}
+
+TEST_CASE("zero-length edges: sizes equalize across them; no NaN, every law")
+{
+  // Behaviour: an edge of length 0 allows no growth (L ln gamma0 = 0): its two
+  // ends end with the same size (sizes) or the same paired sizes (tensors).
+  // Vertices 1 and 2 coincide.
+  const std::vector<Point_2> pts{Point_2(0, 0), Point_2(1, 0), Point_2(1, 0), Point_2(2, 0)};
+  Graph g(4);
+  boost::add_edge(0, 1, g);
+  boost::add_edge(1, 2, g);
+  boost::add_edge(2, 3, g);
+  const auto pm = graph_helpers::point_map(pts, g);
+  {
+    std::vector<double> h{1, 1, 0.1, 1};
+    const auto r = MG::grade_size_field(g, graph_helpers::vector_map(h, g), MG::parameters::vertex_point_map(pm));
+    CHECK(r.converged && r.number_of_edges == 3);
+    CHECK(h[1] == 0.1 && h[2] == 0.1);
+    CHECK_CLOSE(h[0], 0.1 + std::log(1.5), 1e-15);
+    CHECK_CLOSE(h[3], 0.1 + std::log(1.5), 1e-15);
+  }
+  Tensor_case<2> c;
+  for(const auto& p : pts)
+    c.x.emplace_back(p.x(), p.y());
+  c.edges = {{0, 1}, {1, 2}, {2, 3}};
+  c.M0 = {diag_2(1, 1), metric_from<2>(rotation_2(30), Eigen::Vector2d(1, 0.5)),
+          metric_from<2>(rotation_2(-40), Eigen::Vector2d(0.05, 0.8)), diag_2(1, 0.9)};
+  const auto M = check_invariants(c);
+  for(const auto& X : M)
+    CHECK(X.allFinite());
+  // The law's measure across the zero-length edge: the paired sizes equal to the change tolerance.
+  const MG::Seed_gradation_law<K2> law;
+  CHECK(invariant_checks::law_bound_violations(law, c.x, c.edges, M, 1.5) == 0);
+  // The span-and-intersect laws (they divide by L nowhere, must not give NaN).
+  for(double t : {1., 0., 0.125}) {
+    std::vector<Eigen::Matrix2d> X = c.M0;
+    const MG::Metric_intersection_gradation_law<K2> ilaw(t);
+    const auto r = MG::grade_metric_field(g, graph_helpers::vector_map(X, g),
+                                          MG::parameters::vertex_point_map(pm).gradation_law(ilaw));
+    CHECK(r.converged);
+    for(std::size_t i = 0; i < X.size(); ++i) {
+      CHECK(invariant_checks::is_finite_spd(X[i]));
+      CHECK(invariant_checks::worst_coarsening(c.M0[i], X[i]) > -1e-9);
+    }
+  }
+  // A 3D triangulation-like graph where a third of the vertices are duplicated points.
+  auto c3 = delaunay_3(120, 16);
+  const std::size_t n = c3.x.size();
+  for(std::size_t i = 0; i < n; i += 3) {
+    c3.x.push_back(c3.x[i]);
+    c3.edges.emplace_back(i, c3.x.size() - 1);
+    c3.edges.emplace_back((i + 1) % n, c3.x.size() - 1);
+  }
+  c3.M0 = random_ellipsoids(c3.x.size(), 17);
+  check_invariants(c3, 1.4);
+}
+
+TEST_CASE("disconnected graphs, isolated vertices, a single vertex, an empty graph")
+{
+  // Two components and three isolated vertices: components graded independently, isolated ones untouched.
+  {
+    auto a = grid_2(5, 5, 0.1);
+    auto b = grid_2(4, 4, 0.1, Eigen::Vector2d(10, 10));
+    Tensor_case<2> c = a;
+    const std::size_t offset = c.x.size();
+    for(const auto& x : b.x)
+      c.x.push_back(x);
+    for(const auto& e : b.edges)
+      c.edges.emplace_back(e.first + offset, e.second + offset);
+    c.x.push_back(Eigen::Vector2d(-5, -5)); // isolated
+    c.x.push_back(Eigen::Vector2d(0.05, 0.05)); // isolated, inside the first component
+    c.x.push_back(Eigen::Vector2d(0, 0));  // isolated, on a vertex of the first component
+    for(std::size_t i = 0; i < c.x.size(); ++i)
+      c.M0.push_back(metric_from<2>(rotation_2(double(i) * 11), Eigen::Vector2d(i % 7 == 0 ? 0.002 : 0.3, 0.1)));
+    const auto M = check_invariants(c, 1.5);
+    for(std::size_t i = c.x.size() - 3; i < c.x.size(); ++i)
+      CHECK(same_bits(M[i], c.M0[i]));
+    // Component b graded alone gives the same tensors bit for bit? Not required
+    // (numbering differs); it must meet the invariants, which check_invariants did.
+  }
+  // A single vertex, no edge: nothing to do, converged.
+  {
+    Tensor_case<3> c;
+    c.x.push_back(Eigen::Vector3d(1, 2, 3));
+    c.M0.push_back(metric_from<3>(Eigen::Matrix3d::Identity(), Eigen::Vector3d(1e-6, 1, 1e2)));
+    std::vector<Eigen::Matrix3d> M = c.M0;
+    const auto r = grade(c, M);
+    CHECK(r.converged && r.edge_visits == 0 && r.modified_vertices == 0 && r.number_of_vertices == 1 &&
+          r.number_of_edges == 0);
+    CHECK(same_vector(M, c.M0));
+    // ... but its tensor is still validated.
+    M[0](0, 0) = nan_value;
+    CHECK_THROWS(grade(c, M), MG::Invalid_input_error);
+    Graph g(1);
+    const std::vector<Point_3> p{Point_3(1, 2, 3)};
+    std::vector<double> h{0.5};
+    const auto rs = MG::grade_size_field(g, graph_helpers::vector_map(h, g),
+                                         MG::parameters::vertex_point_map(graph_helpers::point_map(p, g)));
+    CHECK(rs.converged && rs.edge_visits == 0 && h[0] == 0.5);
+  }
+  // A single vertex with a loop edge: the loop is not an edge of the gradation.
+  {
+    Graph g(1);
+    boost::add_edge(0, 0, g);
+    const std::vector<Point_2> p{Point_2(0, 0)};
+    std::vector<Eigen::Matrix2d> M{diag_2(1, 0.1)};
+    const auto r = MG::grade_metric_field(g, graph_helpers::vector_map(M, g),
+                                          MG::parameters::vertex_point_map(graph_helpers::point_map(p, g)));
+    CHECK(r.converged && r.number_of_edges == 0 && M[0] == diag_2(1, 0.1));
+  }
+  // An empty graph: no work, converged, and bad parameters still rejected.
+  {
+    Graph g;
+    std::vector<Point_3> p;
+    std::vector<Eigen::Matrix3d> M;
+    const auto np = MG::parameters::vertex_point_map(graph_helpers::point_map(p, g));
+    const auto r = MG::grade_metric_field(g, graph_helpers::vector_map(M, g), np);
+    CHECK(r.converged && r.edge_visits == 0 && r.number_of_vertices == 0 && r.number_of_edges == 0);
+    CHECK_THROWS(MG::grade_metric_field(g, graph_helpers::vector_map(M, g), np.gradation_ratio(nan_value)),
+                 MG::Invalid_input_error);
+    std::map<std::size_t, Eigen::Matrix3d> none;
+    CHECK(MG::grade_metric_field(g, boost::make_assoc_property_map(none), np.validate_input(false)).converged);
+    CHECK(none.empty());
+  }
+}
+
+// ================================================================ 3. termination and determinism
+
+namespace {
+Tensor_case<2> literal_cycle();
+extern const double literal_cycle_gamma0;
+} // namespace
+
+TEST_CASE("literal mode: an input whose direction blending undoes itself stops at the cap, finite SPD, deterministic")
+{
+  const Tensor_case<2> c = literal_cycle();
+  Run_options literal;
+  literal.never_coarser = false;
+  literal.gamma0 = literal_cycle_gamma0;
+  for(std::size_t cap : {std::size_t(1000), std::size_t(100000)}) {
+    literal.cap = cap;
+    std::vector<Eigen::Matrix2d> M = c.M0;
+    const auto r = grade(c, M, literal);
+    CHECK(!r.converged);
+    CHECK(r.edge_visits == cap);
+    for(const auto& X : M)
+      CHECK(invariant_checks::is_finite_spd(X));
+    std::vector<Eigen::Matrix2d> again = c.M0;
+    const auto r2 = grade(c, again, literal);
+    CHECK(r2.edge_visits == r.edge_visits && r2.converged == r.converged);
+    CHECK(same_vector(M, again));
+  }
+  // Without a cap (default: max(1e6, 1000 x edges)) the literal law settles after 332825 visits.
+  literal.cap = 0;
+  std::vector<Eigen::Matrix2d> M = c.M0;
+  const auto r = grade(c, M, literal);
+  CHECK(r.converged && r.edge_visits == 332825);
+  // The default mode on the same input converges quickly and meets the invariants.
+  std::vector<Eigen::Matrix2d> D = c.M0;
+  Run_options fine;
+  fine.gamma0 = literal_cycle_gamma0;
+  const auto rd = grade(c, D, fine);
+  std::cout << "  default mode: " << rd.edge_visits << " visits\n";
+  CHECK(rd.converged && rd.edge_visits < 100);
+  check_invariants(c, literal_cycle_gamma0);
+}
+
+TEST_CASE("a stalled edge (found by fuzzing) ends the run at once, with converged == false")
+{
+  // Aspect ratios of about 1e5 and 1.4e3 on an edge of 1e-4 with gamma0 - 1 = 3.3e-4:
+  // the law keeps asking the follower for a reduction that the never-coarser
+  // intersection cannot make in double; before, the run went on to its cap
+  // (a million visits) with the same tensors.
+  Graph g(2);
+  boost::add_edge(0, 1, g);
+  const std::vector<Point_2> points{Point_2(0, 0), Point_2(-9.8544311523437509e-05, 6.9458007812500007e-06)};
+  Eigen::Matrix2d A, B;
+  A << 9339062014.0276451, -1632037906.5376382, -1632037906.5376382, 285205058.53546941;
+  B << 107910.59175418041, -90668.278349633416, -90668.278349633416, 76180.999606196638;
+  std::vector<Eigen::Matrix2d> M{A, B};
+  const auto index = get(boost::vertex_index, g);
+  const auto r = MG::grade_metric_field(
+    g, boost::make_iterator_property_map(M.begin(), index),
+    MG::parameters::vertex_point_map(boost::make_iterator_property_map(points.begin(), index))
+      .gradation_ratio(1.0003293419547301));
+  std::cout << "  " << r.edge_visits << " visits, " << r.stalled_edges << " stalled edge(s)\n";
+  CHECK(!r.converged);
+  CHECK(r.stalled_edges == 1);
+  CHECK(r.edge_visits < 100);
+  for(int i = 0; i < 2; ++i)
+    CHECK(invariant_checks::is_finite_spd(M[i]));
+  CHECK(invariant_checks::worst_coarsening(B, M[1]) > -1e-6);
+  // Run again from the result: the same stall, nothing changes.
+  std::vector<Eigen::Matrix2d> again = M;
+  const auto r2 = MG::grade_metric_field(
+    g, boost::make_iterator_property_map(again.begin(), index),
+    MG::parameters::vertex_point_map(boost::make_iterator_property_map(points.begin(), index))
+      .gradation_ratio(1.0003293419547301));
+  CHECK(!r2.converged && r2.stalled_edges == 1 && r2.modified_vertices == 0);
+  CHECK(same_vector(again, M));
+}
+
+TEST_CASE("same input, same output: ten runs bit for bit (sizes and tensors, default and literal)")
+{
+  auto c = delaunay_3(300, 20);
+  c.M0 = random_ellipsoids(c.x.size(), 21);
+  std::vector<Eigen::Matrix3d> first = c.M0;
+  const auto r1 = grade(c, first);
+  Run_options literal;
+  literal.never_coarser = false;
+  literal.cap = 20000;
+  std::vector<Eigen::Matrix3d> first_literal = c.M0;
+  const auto rl = grade(c, first_literal, literal);
+  for(int run = 0; run < 10; ++run) {
+    std::vector<Eigen::Matrix3d> M = c.M0;
+    const auto r = grade(c, M);
+    CHECK(same_vector(M, first) && r.edge_visits == r1.edge_visits);
+    std::vector<Eigen::Matrix3d> L = c.M0;
+    const auto r_l = grade(c, L, literal);
+    CHECK(same_vector(L, first_literal) && r_l.edge_visits == rl.edge_visits && r_l.converged == rl.converged);
+  }
+}
+
+TEST_CASE("vertex order: tensor results depend on the numbering, every numbering meets the invariants")
+{
+  auto c = delaunay_3(300, 30);
+  c.M0 = random_ellipsoids(c.x.size(), 31);
+  const auto reference = check_invariants(c, 1.4);
+  std::mt19937 rng(32);
+  std::size_t orders_that_differ = 0;
+  for(int trial = 0; trial < 4; ++trial) {
+    // Vertex i of c becomes vertex perm[i].
+    std::vector<std::size_t> perm(c.x.size());
+    std::iota(perm.begin(), perm.end(), std::size_t(0));
+    if(trial == 0)
+      std::reverse(perm.begin(), perm.end());
+    else
+      std::shuffle(perm.begin(), perm.end(), rng);
+    Tensor_case<3> p;
+    p.x.resize(c.x.size());
+    p.M0.resize(c.x.size());
+    for(std::size_t i = 0; i < c.x.size(); ++i) {
+      p.x[perm[i]] = c.x[i];
+      p.M0[perm[i]] = c.M0[i];
+    }
+    for(const auto& e : c.edges)
+      p.edges.emplace_back(perm[e.first], perm[e.second]);
+    const auto M = check_invariants(p, 1.4);
+    std::size_t differ = 0;
+    double largest = 0;
+    for(std::size_t i = 0; i < c.x.size(); ++i) {
+      const double d = (M[perm[i]] - reference[i]).norm() / reference[i].norm();
+      differ += d > 1e-12;
+      largest = (std::max)(largest, d);
+    }
+    std::cout << "  order " << trial << ": " << differ << " of " << c.x.size()
+              << " tensors differ from the identity order, by up to " << largest << " (relative)\n";
+    orders_that_differ += differ > 0;
+  }
+  CHECK(orders_that_differ > 0); // documented: tensor results depend on the vertex order
+  // Sizes do not: the exact gradation is order-independent, bit for bit.
+  std::vector<double> h(c.x.size());
+  for(std::size_t i = 0; i < h.size(); ++i)
+    h[i] = i % 17 == 0 ? 0.001 : 0.2;
+  const Graph g = c.graph();
+  const auto pts = c.points();
+  std::vector<double> graded = h;
+  MG::grade_size_field(g, graph_helpers::vector_map(graded, g),
+                       MG::parameters::vertex_point_map(graph_helpers::point_map(pts, g)));
+  std::vector<std::size_t> perm(c.x.size());
+  std::iota(perm.begin(), perm.end(), std::size_t(0));
+  std::shuffle(perm.begin(), perm.end(), rng);
+  Graph gp(c.x.size());
+  for(const auto& e : c.edges)
+    boost::add_edge(perm[e.first], perm[e.second], gp);
+  std::vector<Point_3> pp(c.x.size());
+  std::vector<double> hp(c.x.size());
+  for(std::size_t i = 0; i < c.x.size(); ++i) {
+    pp[perm[i]] = pts[i];
+    hp[perm[i]] = h[i];
+  }
+  MG::grade_size_field(gp, graph_helpers::vector_map(hp, gp),
+                       MG::parameters::vertex_point_map(graph_helpers::point_map(pp, gp)));
+  std::size_t size_differ = 0;
+  for(std::size_t i = 0; i < h.size(); ++i)
+    size_differ += hp[perm[i]] != graded[i];
+  CHECK(size_differ == 0);
+}
+
+namespace {
+// Four vertices on a 4-cycle 0-1-2-3-0, gamma0 = 1 + 9.5e-8: the literal law
+// turns directions back and forth; it needs 332825 edge visits to settle
+// (the default mode: a few). Found by a random search over 200000 small 2D
+// graphs (none of which looped forever: the literal mode ratchets slowly).
+Tensor_case<2> literal_cycle()
+{
+  Tensor_case<2> c;
+  c.x = {Eigen::Vector2d(0.84349278650288084, 0.46759391182864801),
+         Eigen::Vector2d(0.8929578965338133, 0.054087076447971734),
+         Eigen::Vector2d(0.2464628846560962, 0.41613559840031317),
+         Eigen::Vector2d(0.54310673159029699, 0.22693274736776281)};
+  c.edges = {{0, 1}, {1, 2}, {2, 3}, {0, 3}};
+  const double m[4][3] = {{6.9051189122355989, 7.3112153655753263, 9.8868669131374247},
+                          {47.004591726650617, -14.072957207534444, 6.0321065060165679},
+                          {161.42227638364426, -70.840525457936678, 241.2662802101303},
+                          {27.262938504250428, 10.586576345841943, 19.529466660241741}};
+  for(const auto& r : m) {
+    Eigen::Matrix2d M;
+    M << r[0], r[1], r[1], r[2];
+    c.M0.push_back(M);
+  }
+  return c;
+}
+const double literal_cycle_gamma0 = 1.0000000949334831;
+} // namespace
+
+TEST_MAIN()
