@@ -17,3 +17,7 @@ target_link_libraries(bench_local_regrading PRIVATE CGAL::Mesh_gradation mesh_gr
 add_executable(bench_sizing_field bench_sizing_field.cpp)
 target_include_directories(bench_sizing_field PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 target_link_libraries(bench_sizing_field PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
+
+add_executable(bench_baselines bench_baselines.cpp)
+target_include_directories(bench_baselines PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+target_link_libraries(bench_baselines PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
