@@ -431,14 +431,48 @@ TEST_CASE("tensors: symmetric within 1e-10 relative (at any scale), positive def
     CHECK(std::string(e.what()).find("vertex 4 at (1.2, 0)") != std::string::npos);
     CHECK(same_map(M, before));
   }
-  // Valid although extreme: a denormal eigenvalue (size 1e160), a size of 1e150 next to 1e-3.
+  // Out of the tensor algebra's range: a denormal eigenvalue (size 1e160; fuzzing
+  // found NaN results from such input), an eigenvalue of 1e160 (size 1e-80).
+  for(const Eigen::Matrix2d& out_of_range :
+      {Eigen::Matrix2d(Eigen::Vector2d(1, 1e-320).asDiagonal()), Eigen::Matrix2d(Eigen::Vector2d(1e160, 1).asDiagonal())}) {
+    std::map<std::size_t, Eigen::Matrix2d> M = good;
+    M[1] = out_of_range;
+    const auto before = M;
+    bool thrown;
+    const auto e = expect_error([&] { run(M, true); }, thrown);
+    CHECK(thrown);
+    CHECK(e.vertex_index() == 1 && std::string(e.what()).find("outside") != std::string::npos);
+    CHECK(same_map(M, before));
+  }
+  // Valid although extreme: sizes of 1e70 and 1e-70 on neighbours (axis-aligned),
+  // and elsewhere a size of 1e70 next to 1e-3 (rotated).
+  {
+    std::map<std::size_t, Eigen::Matrix2d> M = good;
+    M[1] = Eigen::Vector2d(1, 1e-140).asDiagonal();
+    M[2] = Eigen::Vector2d(1e140, 1).asDiagonal();
+    const auto r = run(M, true);
+    CHECK(r.converged && r.modified_vertices > 0);
+    for(const auto& kv : M)
+      CHECK(invariant_checks::is_finite_spd(kv.second));
+    std::map<std::size_t, Eigen::Matrix2d> R = good;
+    R[3] = metric_from<2>(rotation_2(30), Eigen::Vector2d(1e70, 1e-3));
+    const auto rr = run(R, true);
+    CHECK(rr.converged && rr.modified_vertices > 0);
+    for(const auto& kv : R)
+      CHECK(invariant_checks::is_finite_spd(kv.second));
+  }
+  // Both together: the tensor algebra fails on the edge between them (1e-70
+  // next to a rotated 1e70 x 1e-3) and gives NaN; that is an error naming
+  // the vertex, and nothing is written.
   std::map<std::size_t, Eigen::Matrix2d> M = good;
-  M[1] = Eigen::Vector2d(1, 1e-320).asDiagonal();
-  M[3] = metric_from<2>(rotation_2(30), Eigen::Vector2d(1e150, 1e-3));
-  const auto r = run(M, true);
-  CHECK(r.converged && r.modified_vertices > 0);
-  for(const auto& kv : M)
-    CHECK(invariant_checks::is_finite_spd(kv.second));
+  M[2] = Eigen::Vector2d(1e140, 1).asDiagonal();
+  M[3] = metric_from<2>(rotation_2(30), Eigen::Vector2d(1e70, 1e-3));
+  const auto before = M;
+  bool thrown;
+  const auto e = expect_error([&] { run(M, true); }, thrown);
+  CHECK(thrown);
+  CHECK(e.has_vertex() && std::string(e.what()).find("is not finite") != std::string::npos);
+  CHECK(same_map(M, before));
 }
 
 TEST_CASE("gamma0 and per-vertex ratios for tensors: finite and > 1, named; whole map unchanged")

@@ -17,6 +17,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
 #include <limits>
 #include <numeric>
 #include <string>
@@ -381,7 +382,11 @@ public:
   // ---------------------------------------------------------------- checks
 
   /// Empty if M is a valid metric (finite, symmetric within `symmetry_tolerance`
-  /// relative to its norm, positive definite with finite sizes); else the reason.
+  /// relative to its norm, positive definite, its eigenvalues between the
+  /// square roots of the smallest normal and of the largest `FT`: sizes within
+  /// 1e-77 and 1e77 for `double`); else the reason. The range is what the
+  /// tensor algebra needs to multiply two metrics without overflow or
+  /// denormals (fuzzing found NaN results from eigenvalues of 1e-315).
   std::string check(const Metric& M, FT symmetry_tolerance = FT(1e-10)) const
   {
     if(!M.allFinite())
@@ -392,8 +397,13 @@ public:
     Eigen::SelfAdjointEigenSolver<Metric> s(symmetrized(M), Eigen::EigenvaluesOnly);
     if(!(s.eigenvalues()[0] > 0))
       return "is not positive definite (smallest eigenvalue " + std::to_string(double(s.eigenvalues()[0])) + ")";
-    if(!std::isfinite(FT(1) / std::sqrt(s.eigenvalues()[0])))
-      return "has an infinite size";
+    const FT lowest = std::sqrt((std::numeric_limits<FT>::min)()), highest = std::sqrt((std::numeric_limits<FT>::max)());
+    if(!(s.eigenvalues()[0] >= lowest) || !(s.eigenvalues()[dimension - 1] <= highest)) {
+      char range[96];
+      std::snprintf(range, sizeof(range), "[%.3g, %.3g]", double(lowest), double(highest));
+      return "has an eigenvalue outside " + std::string(range) +
+             " (sizes beyond about 1e77 or below 1e-77 cannot be multiplied in the tensor algebra)";
+    }
     return {};
   }
 

@@ -176,6 +176,16 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
   report.edge_visits = run.edge_visits;
   report.number_of_vertices = n;
   report.number_of_edges = m;
+  // Never write garbage: a non-finite result (the tensor algebra can fail on
+  // input whose sizes span some 140 orders of magnitude on one edge, e.g.
+  // 1e70 next to 1e-70; found by fuzzing) is an error, with the map untouched.
+  for(std::size_t i = 0; i < n; ++i)
+    if(!values[i].allFinite())
+      throw Invalid_input_error(std::string(function_name) + ": the graded metric of " +
+                                  internal::describe_vertex(i, snapshot.graph.position[i]) +
+                                  " is not finite: the tensor algebra failed on the sizes around it (too many orders"
+                                  " of magnitude apart); nothing was written",
+                                "metrics", i, {snapshot.graph.position[i].begin(), snapshot.graph.position[i].end()});
   // Commit: only now is the caller's map written, and only where a tensor changed.
   for(std::size_t i = 0; i < n; ++i)
     if(values[i] != input[i]) {
