@@ -550,15 +550,19 @@ TEST_CASE("validate_input(false) skips the per-vertex checks; on valid input the
   MG::grade_size_field(g, graph_helpers::vector_map(h_off, g), np.validate_input(false));
   CHECK(same_vector(h_on, h_off));
 
-  // Invalid values are not looked at: no exception, no crash (the result is unspecified).
+  // Invalid values are not looked at: no exception, no crash (the result is
+  // unspecified). An infinite size, not a negative one: the Dijkstra's keys
+  // need sizes >= 0, which CGAL_precondition checks in debug builds.
   const Chain_2 chain;
   const auto vim = get(boost::vertex_index, chain.g);
-  std::vector<double> h{0.2, 1, -1, 1, 1};
+  std::vector<double> h{0.2, 1, std::numeric_limits<double>::infinity(), 1, 1};
   CHECK_THROWS(MG::grade_size_field(chain.g, boost::make_iterator_property_map(h.begin(), vim),
                                     MG::parameters::vertex_point_map(chain.point_map())),
                MG::Invalid_input_error);
   MG::grade_size_field(chain.g, boost::make_iterator_property_map(h.begin(), vim),
                        MG::parameters::vertex_point_map(chain.point_map()).validate_input(false));
+  for(const double x : h)
+    CHECK(std::isfinite(x)); // the infinite size was graded down by its neighbours
   std::vector<Eigen::Matrix2d> M(5, diag_2(1, 0.1));
   M[2](0, 1) = 0.3; // not symmetric: symmetrized, not rejected
   M[0] = diag_2(0.01, 0.01);
