@@ -5,6 +5,10 @@
 #
 #   test/fuzz/run_fuzzers.sh [seconds per target, default 60] [build dir, default /tmp/mesh_gradation_fuzz]
 #
+# FUZZ_RUNS=N: N inputs per target with a fixed seed instead of a time limit, so that a run is
+# the same on every machine (what CI uses: a time-limited run reaches new inputs, and may find a
+# new bug, by chance).
+#
 # Needs clang++ and libFuzzer (Debian 12: apt-get install clang libclang-rt-14-dev), Eigen 3, CGAL, Boost,
 # GMP and MPFR headers/libraries. CXX overrides the compiler.
 set -eu
@@ -30,9 +34,15 @@ for target in fuzz_edge_law fuzz_medit_readers; do
   work="$build/$corpus"
   mkdir -p "$work" "$build/artifacts"
   cp "$here/$corpus"/* "$work"/
-  echo "== running $target for $seconds s"
+  if [ -n "${FUZZ_RUNS:-}" ]; then
+    limit="-runs=$FUZZ_RUNS -seed=1"
+    echo "== running $target on $FUZZ_RUNS inputs (seed 1)"
+  else
+    limit="-max_total_time=$seconds"
+    echo "== running $target for $seconds s"
+  fi
   if ! (cd "$build" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-        "./$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
+        "./$target" $limit -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
         -max_len=4096 -print_final_stats=1 -artifact_prefix="$build/artifacts/$target-" "$work" \
         > "$build/$target.log" 2>&1); then
     echo "** $target FAILED; last lines of $build/$target.log:"
