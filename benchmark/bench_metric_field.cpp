@@ -99,16 +99,6 @@ struct Options
   std::exit(2);
 }
 
-std::vector<double> parse_list(const std::string& value)
-{
-  std::vector<double> list;
-  std::stringstream stream(value);
-  std::string item;
-  while(std::getline(stream, item, ','))
-    list.push_back(std::atof(item.c_str()));
-  return list;
-}
-
 Options parse(int argc, char** argv)
 {
   Options o;
@@ -120,11 +110,11 @@ Options parse(int argc, char** argv)
     if(a == "--mesh")
       o.mesh = value;
     else if(a == "--n")
-      o.n = parse_list(value);
+      o.n = measurement::parse_list(value);
     else if(a == "--points")
-      o.points = parse_list(value);
+      o.points = measurement::parse_list(value);
     else if(a == "--gammas")
-      o.gammas = parse_list(value);
+      o.gammas = measurement::parse_list(value);
     else if(a == "--runs")
       o.runs = std::atoi(value.c_str());
     else if(a == "--scalar-runs")

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -75,6 +76,17 @@ struct Memory_phase
   double peak() const { return status_mib("VmHWM"); }
   double extra() const { return peak() - start_rss; }
 };
+
+/// A comma-separated list of numbers, for command-line options ("32,64,100").
+inline std::vector<double> parse_list(const std::string& value)
+{
+  std::vector<double> list;
+  std::stringstream stream(value);
+  std::string item;
+  while(std::getline(stream, item, ','))
+    list.push_back(std::atof(item.c_str()));
+  return list;
+}
 
 } // namespace measurement
 
