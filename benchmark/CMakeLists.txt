@@ -21,3 +21,10 @@ target_link_libraries(bench_sizing_field PRIVATE CGAL::Mesh_gradation mesh_grada
 add_executable(bench_baselines bench_baselines.cpp)
 target_include_directories(bench_baselines PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 target_link_libraries(bench_baselines PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
+
+# The parallel traversal against the serial one (needs TBB).
+if(TARGET CGAL::TBB_support)
+  add_executable(bench_parallel bench_parallel.cpp)
+  target_include_directories(bench_parallel PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+  target_link_libraries(bench_parallel PRIVATE CGAL::Mesh_gradation CGAL::TBB_support mesh_gradation_project_flags)
+endif()

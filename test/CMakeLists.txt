@@ -16,6 +16,8 @@ mesh_gradation_test(test_gradation_laws)
 find_package(Threads REQUIRED)
 if(TARGET CGAL::TBB_support)
   mesh_gradation_test(test_sizing_fields Threads::Threads CGAL::TBB_support)
+  # The parallel traversal (CGAL::Parallel_tag) needs TBB.
+  mesh_gradation_test(test_parallel CGAL::TBB_support)
 else()
   mesh_gradation_test(test_sizing_fields Threads::Threads)
 endif()

@@ -13,6 +13,7 @@
 #include <CGAL/Mesh_gradation/internal/error_messages.h>
 #include <CGAL/Mesh_gradation/internal/exact_size_gradation.h>
 #include <CGAL/Mesh_gradation/internal/frozen_size_bounds.h>
+#include <CGAL/Mesh_gradation/internal/parallel_gradation.h>
 #include <CGAL/Mesh_gradation/parameters.h>
 
 #include <CGAL/number_utils.h>
@@ -28,67 +29,160 @@ namespace Mesh_gradation {
 
 
 /*!
-\ingroup PkgMeshGradationRef
+\ingroup PkgMeshGradationFunctions
 
-Grades a scalar size field on the vertices of `g` in place: afterwards every
-edge `pq` of length `L` satisfies `|h(p) - h(q)| <= L ln(gamma0)` (the
-gradation measure `gamma = exp(|h(p) - h(q)| / L)` is at most `gamma0`), sizes
-are only ever reduced, and the result is the largest such field below the
-input: `h(v) = min_u h0(u) + ln(gamma0) dist_G(u, v)`, computed exactly by
-multi-source Dijkstra (each vertex settled once).
+\brief grades a scalar size field on the vertices of `g` in place.
 
+Afterwards every edge \f$ pq \f$ of length \f$ L \f$ satisfies
+\f$ |h(p) - h(q)| \le L \ln\gamma_0 \f$ (the gradation measure
+\f$ \gamma = \exp(|h(p) - h(q)| / L) \f$ is at most \f$ \gamma_0 \f$), except next to a
+frozen vertex; sizes are only ever reduced, and the result is the largest such field
+below the input,
+\f$ h(v) = \min_u \big( h_0(u) + \ln\gamma_0 \, \mathrm{dist}_G(u, v) \big) \f$, computed
+exactly by a multi-source Dijkstra (each vertex settled once). The result does not depend
+on any order (user manual, section \ref MGScalar).
+
+\tparam ConcurrencyTag `CGAL::Sequential_tag` (the default), `CGAL::Parallel_tag` or
+        `CGAL::Parallel_if_available_tag`, given as the first explicit template argument:
+        `grade_size_field<CGAL::Parallel_tag>(g, sizes, np)`. A parallel run needs \tbb
+        (`CGAL_LINKED_WITH_TBB`; `CGAL::Parallel_tag` without it does not compile,
+        `CGAL::Parallel_if_available_tag` then runs sequentially). Its result equals the
+        sequential one bit for bit (user manual, section \ref MGParallel).
 \tparam Graph a type with a model of `GradationGraphTraits`: any graph with
         Boost graph traits, a CGAL 3D triangulation, a `Mesh_complex_3_in_triangulation_3`,
-        or a user type with a specialization of `Gradation_graph_traits`.
-\tparam SizeMap a model of `ReadWritePropertyMap` from the vertex descriptor to a number.
+        an `IO::Medit_mesh`, or a user type with a specialization of `Gradation_graph_traits`.
+\tparam SizeMap a model of `ReadWritePropertyMap` from the vertex descriptor to a number
+        type convertible to and from `double`.
+\tparam NamedParameters a sequence of named parameters (section \ref MGParameters).
 
 \param g the graph; only finite vertices and edges of triangulations take part.
-\param sizes the size field, graded in place. Left untouched if an exception is thrown.
-\param np optional named parameters among:
-  - `gradation_ratio(double)`: gamma0, finite and > 1; default 1.5.
-  - `vertex_gradation_ratio_map(map)`: a per-vertex gamma (finite, > 1) that replaces
-    gamma0; an edge uses the smaller ratio of its two ends.
-  - `vertex_is_frozen_map(map)`: vertex -> bool; a frozen vertex keeps its size and
-    still acts as a source; nothing propagates through it.
-  - `vertex_point_map(map)`: vertex -> point; default: the graph's own points.
-  - `vertex_index_map(map)`: vertex -> distinct integer in [0, n); only used to find
-    vertices fast; default: the graph's own indices or handles.
-  - `geom_traits(traits)`: computes edge lengths; default: the point's kernel.
-  - `changed_vertices(range)`: local regrading (the seed's footnote 2). The vertices
-    whose sizes changed since the field was graded, with the same parameters; only
-    their region is regraded, and the result equals a full grading of the current
-    field. If the rest of the field is not graded, it stays as it is.
-  - `frozen_vertex_gradation_ratio(gamma_f)`: required sizes that propagate both
-    ways (MMG's `-hgradreq`): before the gradation, every vertex at graph distance
-    `d` from a frozen vertex `f` is brought into [h_f - d ln(gamma_f), h_f + d ln(gamma_f)]
-    (the lower bound, where positive, may *enlarge* it); then the usual gradation runs.
-    Not through other frozen vertices. Cannot be combined with `changed_vertices`.
-  - `visitor(v)`: a `Gradation_visitor_base`-like visitor (`on_started`, `on_vertex_modified`
-    with the sizes before and after, `on_progress` once at the end, `on_finished`).
-  - `validate_input(bool)`: default `true`: every size must be finite and > 0, every
-    vertex ratio finite and > 1, and an associative property map
-    (`boost::associative_property_map`, `boost::const_associative_property_map`) given for
-    the sizes, the points, the ratios or the frozen flags must hold every vertex (reading a
-    missing key would insert one into the caller's container). `false` skips these
-    per-vertex checks, for callers who vouch for their data (a bad value then gives an
-    unspecified field, never a crash); gamma0, the other parameters and the finiteness
-    of the points are still checked.
+\param sizes the size field, graded in place. Written only where a size changed, and
+       left untouched if an exception is thrown.
+\param np an optional sequence of named parameters among the ones listed below.
+\cgalNamedParamsBegin
+  \cgalParamNBegin{gradation_ratio}
+    \cgalParamDescription{the ratio \f$ \gamma_0 \f$: afterwards \f$ |h(p) - h(q)| \le L \ln\gamma_0 \f$ on every edge}
+    \cgalParamType{`double`, finite and \f$ > 1 \f$}
+    \cgalParamDefault{`1.5`}
+    \cgalParamExtra{Checked even when `vertex_gradation_ratio_map` replaces it, and on an empty graph.}
+  \cgalParamNEnd
 
-\returns a `Gradation_report` (always `converged`; two `edge_visits` per edge, fewer
-         with `changed_vertices`).
-\throws Invalid_input_error for gamma0 or a vertex ratio that is not finite and > 1,
-        a size that is not finite and > 0, a vertex missing from an associative map,
-        a non-finite point, inconsistent vertex indices,
-        a `changed_vertices` descriptor that is not a vertex of `g`.
+  \cgalParamNBegin{vertex_gradation_ratio_map}
+    \cgalParamDescription{a ratio per vertex that replaces \f$ \gamma_0 \f$; an edge uses the
+      smaller ratio of its two ends, so that each vertex's bound holds on all its edges}
+    \cgalParamType{a model of `ReadablePropertyMap` with the vertex descriptor as key type and
+      a number type as value type (each value finite and \f$ > 1 \f$)}
+    \cgalParamDefault{\f$ \gamma_0 \f$ on every edge}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{vertex_is_frozen_map}
+    \cgalParamDescription{the vertices whose size must not change. A frozen vertex keeps its
+      size and still acts as a source for its neighbours; nothing propagates through it, so an
+      edge next to it may keep \f$ \gamma > \gamma_0 \f$}
+    \cgalParamType{a model of `ReadablePropertyMap` with the vertex descriptor as key type and
+      `bool` as value type}
+    \cgalParamDefault{no vertex is frozen}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{frozen_vertex_gradation_ratio}
+    \cgalParamDescription{required sizes that propagate both ways (MMG's `-hgradreq`): before
+      the gradation, every other vertex \f$ v \f$ is brought into
+      \f$ [\max_f (h_f - d(f, v) \ln\gamma_f), \min_f (h_f + d(f, v) \ln\gamma_f)] \f$ over the
+      frozen vertices \f$ f \f$, with \f$ d \f$ the graph distance along paths that do not pass
+      through another frozen vertex (where the bounds cross, the upper one wins); the lower bound
+      may <i>enlarge</i> a size. Then the usual gradation with \f$ \gamma_0 \f$ runs
+      (section \ref MGRequired)}
+    \cgalParamType{`double` \f$ \gamma_f \f$, finite and \f$ > 1 \f$}
+    \cgalParamDefault{frozen sizes propagate one way only, by the gradation itself}
+    \cgalParamExtra{Cannot be combined with `changed_vertices` (an `Invalid_input_error`).
+      `grade_metric_field()` does not take it (a compile-time error).}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{changed_vertices}
+    \cgalParamDescription{local regrading (the seed paper's footnote 2): the vertices whose
+      sizes changed since the field was graded with the same parameters. Only their region is
+      regraded, starting from them and their neighbours, and the result equals a full grading
+      of the current field, bit for bit (section \ref MGLocal)}
+    \cgalParamType{a range of vertex descriptors (any order, repeats allowed)}
+    \cgalParamDefault{every vertex (a full grading)}
+    \cgalParamExtra{The rest of the field must be graded already; if it is not, it stays as it is.
+      A descriptor that is not a vertex of `g` is an error.}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{vertex_point_map}
+    \cgalParamDescription{the point of each vertex; its dimension (2 or 3) is that of the edge
+      lengths. Weights of weighted points are ignored}
+    \cgalParamType{a model of `ReadablePropertyMap` with the vertex descriptor as key type and
+      the `Point_2`, `Point_3`, `Weighted_point_2` or `Weighted_point_3` of a \cgal kernel as
+      value type}
+    \cgalParamDefault{`Gradation_graph_traits<Graph>::vertex_point_map(g)`: for BGL graphs
+      `get(CGAL::vertex_point, g)`}
+    \cgalParamExtra{Every point must be finite.}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{vertex_index_map}
+    \cgalParamDescription{distinct integers, used only to find a vertex's number fast; the
+      numbering itself is always the order of `Gradation_graph_traits<Graph>::vertices(g)`}
+    \cgalParamType{a model of `ReadablePropertyMap` with the vertex descriptor as key type and an
+      integer type as value type}
+    \cgalParamDefault{the descriptor itself if it converts to `std::size_t`, else the element's
+      address for handles, else a hash map (see `GradationGraphTraits`)}
+    \cgalParamExtra{Two vertices with the same index are an error.}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{geom_traits}
+    \cgalParamDescription{computes the edge lengths, as the square root of
+      `Compute_squared_distance_2` or `_3` converted to `double`, and extracts bare points
+      (`Construct_point_2` or `_3`)}
+    \cgalParamType{a model of `Kernel`}
+    \cgalParamDefault{the kernel of the point type, `CGAL::Kernel_traits<Point>::Kernel`}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{visitor}
+    \cgalParamDescription{receives the hooks of the run: `on_started()`, then
+      `on_vertex_modified()` with the sizes before and after for each changed vertex, then
+      `on_progress()` once, with the number of edge examinations and 0, and `on_finished()`}
+    \cgalParamType{a model of `GradationVisitor`; `visitor(std::ref(v))` calls the hooks on `v`
+      itself, `visitor(v)` on a copy}
+    \cgalParamDefault{`CGAL::Mesh_gradation::Gradation_visitor_base` (does nothing)}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{validate_input}
+    \cgalParamDescription{whether the per-vertex values are checked: every size finite and
+      \f$ > 0 \f$, every vertex ratio finite and \f$ > 1 \f$, and every associative property map
+      (`boost::associative_property_map`, `boost::const_associative_property_map`) given for the
+      sizes, the points, the ratios or the frozen flags holding every vertex (reading a missing
+      key would insert one into the caller's container)}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`true`}
+    \cgalParamExtra{`false` is for callers who vouch for their data: a bad value then gives an
+      unspecified field, never a crash; \f$ \gamma_0 \f$, the other parameters and the
+      finiteness of the points are still checked.}
+  \cgalParamNEnd
+\cgalNamedParamsEnd
+
+\returns a `Gradation_report`: always `converged`; with the sequential traversal two
+         `edge_visits` per edge (fewer with `changed_vertices`); the parallel traversal may
+         examine an edge more often.
+\throws Invalid_input_error for \f$ \gamma_0 \f$ or a vertex ratio that is not finite and
+        \f$ > 1 \f$, a size that is not finite and \f$ > 0 \f$, a vertex missing from an
+        associative map, a non-finite point, inconsistent vertex indices,
+        a `changed_vertices` descriptor that is not a vertex of `g`, or
+        `frozen_vertex_gradation_ratio` with `changed_vertices`.
         An empty graph is not an error: nothing to do.
+
+\sa `grade_metric_field()`
+\sa \ref Mesh_gradation/grade_size_field_2.cpp
 */
-template <class Graph, class SizeMap, class NamedParameters = parameters::Default_named_parameters>
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Graph, class SizeMap,
+          class NamedParameters = parameters::Default_named_parameters>
 Gradation_report grade_size_field(const Graph& g, SizeMap sizes,
                                   const NamedParameters& np = parameters::default_values())
 {
   constexpr const char* function_name = "CGAL::Mesh_gradation::grade_size_field";
   typedef typename boost::property_traits<SizeMap>::value_type Size;
 
+  constexpr bool parallel = internal::parallel_traversal<ConcurrencyTag>();
   const double gamma0 = internal::checked_gradation_ratio(np, function_name);
   Gradation_visitor_base default_visitor;
   auto&& visitor_parameter = parameters::get_parameter_reference(np, CGAL::internal_np::visitor);
@@ -132,15 +226,19 @@ Gradation_report grade_size_field(const Graph& g, SizeMap sizes,
   report.number_of_vertices = n;
   report.number_of_edges = snapshot.graph.number_of_edges();
   visitor.on_started(n, report.number_of_edges);
+  const auto grade = [&](const auto& rate) {
+    if constexpr(parallel)
+      return internal::grade_sizes_in_parallel(snapshot.graph, rate, frozen, h, seeds);
+    else
+      return internal::grade_sizes_exactly(snapshot.graph, rate, frozen, h, seeds);
+  };
   if constexpr(!parameters::is_default_parameter<NamedParameters,
                                                  internal_np::vertex_gradation_ratio_t>::value) {
     const std::vector<double> log_ratio = internal::checked_vertex_log_ratios(
       snapshot, parameters::get_parameter(np, internal_np::vertex_gradation_ratio), function_name, validate);
-    report.edge_visits = internal::grade_sizes_exactly(
-      snapshot.graph, internal::Vertex_growth_rate{&log_ratio}, frozen, h, seeds);
+    report.edge_visits = grade(internal::Vertex_growth_rate{&log_ratio});
   } else {
-    report.edge_visits = internal::grade_sizes_exactly(
-      snapshot.graph, internal::Uniform_growth_rate{std::log(gamma0)}, frozen, h, seeds);
+    report.edge_visits = grade(internal::Uniform_growth_rate{std::log(gamma0)});
   }
 
   // Commit: only now is the caller's map written, and only where a size changed.

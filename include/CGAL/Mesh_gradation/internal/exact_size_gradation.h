@@ -115,11 +115,13 @@ public:
   /// `sizes`: the current size of each vertex, all finite and >= 0; push a
   /// vertex after lowering its size.
   explicit Size_queue(const std::vector<double>& sizes)
-    : size_(sizes.data()), settled_((sizes.size() + 63) / 64, 0)
-  {
-    if(!sizes.empty())
-      last_ = key(*std::min_element(sizes.begin(), sizes.end()));
-  }
+    : Size_queue(sizes, sizes.empty() ? 0. : *std::min_element(sizes.begin(), sizes.end()))
+  {}
+
+  /// `smallest`: at most the size of every vertex pushed first.
+  Size_queue(const std::vector<double>& sizes, double smallest)
+    : size_(sizes.data()), settled_((sizes.size() + 63) / 64, 0), last_(key(smallest))
+  {}
 
   void push(Id v)
   {
@@ -231,28 +233,42 @@ private:
   std::vector<Entry> below_;
 };
 
-/// Grades `h` in place; `frozen` is empty or holds one flag per vertex.
-/// Sizes must be finite and >= 0, growth rates >= 0. `seeds` empty: every
-/// vertex is a source; else only the flagged ones are, for a field that is
-/// graded except around them (local regrading: the work is then proportional
-/// to the region whose sizes shrink).
-/// Returns the number of arcs examined (each edge once from each end).
-template <int Dimension, class GrowthRate>
-std::size_t grade_sizes_exactly(const Edge_graph<Dimension>& graph, const GrowthRate& rate,
-                                const std::vector<unsigned char>& frozen, std::vector<double>& h,
-                                const std::vector<unsigned char>& seeds = {})
+/// The scope of a serial run: every arc.
+struct Every_arc
+{
+  bool operator()(std::uint32_t, std::uint32_t) const { return true; }
+};
+struct Ignore_lowered
+{
+  void operator()(std::uint32_t) const {}
+};
+
+/// Dijkstra from the vertices that `for_each_seed(f)` passes to `f`, over the
+/// arcs (u, v) that `in_scope(u, v)` accepts (a parallel run gives each
+/// thread its own part of the graph); `on_lowered(v)` is told of every
+/// vertex whose size drops. Returns the number of arcs examined.
+template <int Dimension, class GrowthRate, class Seeds, class InScope, class OnLowered>
+std::size_t grade_sizes_from(const Edge_graph<Dimension>& graph, const GrowthRate& rate,
+                             const std::vector<unsigned char>& frozen, std::vector<double>& h,
+                             const Seeds& for_each_seed, const InScope& in_scope,
+                             const OnLowered& on_lowered)
 {
   typedef std::uint32_t Id;
-  const std::size_t n = graph.number_of_vertices();
   const std::size_t* row = graph.row_begin.data();
   const Id* target = graph.arc_target.data();
   const double* length = graph.arc_length.data();
   const bool has_frozen = !frozen.empty();
 
-  Size_queue queue(h);
-  for(std::size_t i = 0; i < n; ++i)
-    if(seeds.empty() || seeds[i])
-      queue.push(Id(i));
+  double smallest = std::numeric_limits<double>::infinity();
+  bool any = false;
+  for_each_seed([&](Id v) {
+    smallest = (std::min)(smallest, h[v]);
+    any = true;
+  });
+  if(!any)
+    return 0;
+  Size_queue queue(h, smallest);
+  for_each_seed([&](Id v) { queue.push(v); });
 
   std::size_t visits = 0;
   Id u;
@@ -275,13 +291,35 @@ std::size_t grade_sizes_exactly(const Edge_graph<Dimension>& graph, const Growth
     for(std::size_t a = row[u]; a < row[u + 1]; ++a) {
       const Id v = target[a];
       const double candidate = hu + length[a] * rate(u, v);
-      if(candidate < h[v] && !(has_frozen && frozen[v])) {
+      // The scope first: in a parallel run, other threads own the other vertices.
+      if(in_scope(u, v) && candidate < h[v] && !(has_frozen && frozen[v])) {
         h[v] = candidate;
+        on_lowered(v);
         queue.push(v);
       }
     }
   }
   return visits;
+}
+
+/// Grades `h` in place; `frozen` is empty or holds one flag per vertex.
+/// Sizes must be finite and >= 0, growth rates >= 0. `seeds` empty: every
+/// vertex is a source; else only the flagged ones are, for a field that is
+/// graded except around them (local regrading: the work is then proportional
+/// to the region whose sizes shrink).
+/// Returns the number of arcs examined (each edge once from each end).
+template <int Dimension, class GrowthRate>
+std::size_t grade_sizes_exactly(const Edge_graph<Dimension>& graph, const GrowthRate& rate,
+                                const std::vector<unsigned char>& frozen, std::vector<double>& h,
+                                const std::vector<unsigned char>& seeds = {})
+{
+  const std::size_t n = graph.number_of_vertices();
+  const auto for_each_seed = [&](const auto& f) {
+    for(std::size_t i = 0; i < n; ++i)
+      if(seeds.empty() || seeds[i])
+        f(std::uint32_t(i));
+  };
+  return grade_sizes_from(graph, rate, frozen, h, for_each_seed, Every_arc(), Ignore_lowered());
 }
 
 } // namespace internal

@@ -22,6 +22,7 @@
 
 #include <CGAL/assertions.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -74,31 +75,62 @@ struct Worklist_result
   std::size_t stalled_edges = 0;
 };
 
-/// Grades `values` in place with `law`. `rate(u, v)` gives ln(gamma0) of an
-/// edge; `frozen` is empty or one flag per vertex; `changed` is empty (every
-/// edge starts in the queue) or one flag per vertex (local regrading: only the
-/// edges of the flagged vertices start in the queue, still in canonical
-/// order); `on_progress(visits, queued)` is called after every `edges` visits.
-template <class Law, int Dimension, class GrowthRate, class Progress>
-Worklist_result run_worklist(const Edge_graph<Dimension>& g, const Edge_table& edges, const Law& law,
-                             const Gradation_settings& settings, const GrowthRate& rate,
-                             const std::vector<unsigned char>& frozen,
-                             const std::vector<unsigned char>& changed,
-                             std::vector<typename Law::Metric>& values, std::size_t maximum_visits,
-                             Progress&& on_progress)
+/// What a run keeps per vertex and per edge. A parallel run shares it between
+/// scopes that touch disjoint vertices and edges.
+template <class Law>
+struct Worklist_state
+{
+  std::vector<typename Law::Vertex_cache> cache; // decomposition of each vertex
+  std::vector<unsigned char> cached;             // whether it is made yet
+  // Per edge: 0 idle, 1 queued, 2 stalled (its last visit asked for a change
+  // that left both values as they were, bit for bit).
+  std::vector<unsigned char> queued;
+
+  Worklist_state(std::size_t n, std::size_t m) : cache(n), cached(n, 0), queued(m, 0) {}
+
+  std::size_t number_of_stalled_edges() const
+  {
+    return std::size_t(std::count(queued.begin(), queued.end(), static_cast<unsigned char>(2)));
+  }
+};
+
+/// The scope of a serial run: every edge; nobody to tell of changes.
+struct Every_edge
+{
+  bool operator()(std::uint32_t) const { return true; }
+};
+struct Ignore_change
+{
+  void operator()(std::uint32_t) const {}
+};
+
+/// Runs the first-in, first-out queue whose `count` first entries of `ring`
+/// are queued (their `state.queued` set to 1), to the end or to the cap:
+/// only edges that `in_scope` accepts are queued again, `ring` has room for
+/// all of them, and `on_change(v)` is told of every vertex that changes.
+/// Adds the edge visits to `visits`; returns false if the cap stopped it.
+template <class Law, int Dimension, class GrowthRate, class InScope, class OnChange, class Progress>
+bool run_queue(const Edge_graph<Dimension>& g, const Edge_table& edges, const Law& law,
+               const Gradation_settings& settings, const GrowthRate& rate,
+               const std::vector<unsigned char>& frozen, std::vector<typename Law::Metric>& values,
+               Worklist_state<Law>& state, std::vector<std::uint32_t>& ring, std::size_t count,
+               const InScope& in_scope, const OnChange& on_change, std::size_t maximum_visits,
+               std::size_t& visits, Progress&& on_progress)
 {
   typedef typename Law::Metric Metric;
   typedef typename Law::Vertex_cache Cache;
   typedef typename Law::Vector Vector;
-  const std::size_t n = g.number_of_vertices(), m = edges.size();
-  Worklist_result result;
-  if(m == 0)
-    return result;
+  typedef typename Law::FT FT;
+  const std::size_t capacity = ring.size();
+  if(count == 0)
+    return true;
+  CGAL_precondition(count <= capacity);
+  std::vector<Cache>& cache = state.cache;
+  std::vector<unsigned char>& cached = state.cached;
+  std::vector<unsigned char>& queued = state.queued;
 
   // Decompositions are made when a vertex is first met: a local regrading
   // touches few vertices.
-  std::vector<Cache> cache(n);
-  std::vector<unsigned char> cached(n, 0);
   const auto cache_of = [&](std::uint32_t v) -> const Cache& {
     if(!cached[v]) {
       cache[v] = law.make_cache(values[v], settings);
@@ -107,51 +139,39 @@ Worklist_result run_worklist(const Edge_graph<Dimension>& g, const Edge_table& e
     return cache[v];
   };
 
-  // A ring buffer holds each edge at most once: capacity m suffices.
+  // A ring buffer holds each edge at most once.
   // (Wrap-around by comparison: a division per push and pop costs more than the test.)
-  std::vector<std::uint32_t> queue(m);
-  // Per edge: 0 idle, 1 queued, 2 stalled (its last visit asked for a change
-  // that left both values as they were, bit for bit).
-  std::vector<unsigned char> queued(m, 0);
-  std::size_t stalled = 0;
-  std::size_t head = 0, tail = 0, count = 0;
-  for(std::size_t e = 0; e < m; ++e)
-    if(changed.empty() || changed[edges.first[e]] || changed[edges.second[e]]) {
-      queue[count++] = std::uint32_t(e);
-      queued[e] = 1;
-    }
-  tail = count == m ? 0 : count;
-
+  std::size_t head = 0, tail = count == capacity ? 0 : count;
   const auto enqueue_edges_of = [&](std::uint32_t w) {
     for(std::size_t a = g.row_begin[w]; a < g.row_begin[w + 1]; ++a) {
       const std::uint32_t e = edges.arc_edge[a];
-      if(queued[e] != 1) {
-        stalled -= queued[e] == 2;
+      if(in_scope(e) && queued[e] != 1) { // scope first: other threads own the other edges
         queued[e] = 1;
-        queue[tail] = e;
-        if(++tail == m)
+        ring[tail] = e;
+        if(++tail == capacity)
           tail = 0;
         ++count;
       }
     }
   };
 
-  Metric new_p = values[0], new_q = values[0];
-  std::size_t until_progress = m;
+  // (Initialized from a vertex of the scope: other threads own the others.)
+  Metric new_p = values[edges.first[ring[0]]], new_q = new_p;
+  std::size_t until_progress = capacity;
+  bool finished = true;
   while(count > 0) {
-    if(result.edge_visits >= maximum_visits) {
-      result.converged = false;
+    if(visits >= maximum_visits) {
+      finished = false;
       break;
     }
-    const std::uint32_t e = queue[head];
-    if(++head == m)
+    const std::uint32_t e = ring[head];
+    if(++head == capacity)
       head = 0;
     --count;
     queued[e] = 0; // before processing: the edge may need another visit
-    ++result.edge_visits;
+    ++visits;
 
     const std::uint32_t p = edges.first[e], q = edges.second[e];
-    typedef typename Law::FT FT;
     Edge_view<FT, Vector> view{FT(g.arc_length[edges.arc[e]]), FT(rate(p, q)), Vector()};
     for(int i = 0; i < Dimension; ++i)
       view.vector[i] = FT(g.position[q][std::size_t(i)] - g.position[p][std::size_t(i)]);
@@ -171,28 +191,58 @@ Worklist_result run_worklist(const Edge_graph<Dimension>& g, const Edge_table& e
       outcome &= ~first_end_changed;
     if((outcome & second_end_changed) && new_q == values[q])
       outcome &= ~second_end_changed;
-    if(asked != no_change && outcome == no_change) {
+    if(asked != no_change && outcome == no_change)
       queued[e] = 2;
-      ++stalled;
-    }
     if(outcome & first_end_changed) {
       values[p] = new_p;
       cache[p] = law.make_cache(values[p], settings);
       enqueue_edges_of(p);
+      on_change(p);
     }
     if(outcome & second_end_changed) {
       values[q] = new_q;
       cache[q] = law.make_cache(values[q], settings);
       enqueue_edges_of(q);
+      on_change(q);
     }
     if(--until_progress == 0) {
-      until_progress = m;
-      on_progress(result.edge_visits, count);
+      until_progress = capacity;
+      on_progress(visits, count);
     }
   }
-  on_progress(result.edge_visits, count);
-  result.stalled_edges = stalled;
-  if(stalled > 0)
+  on_progress(visits, count);
+  return finished;
+}
+
+/// Grades `values` in place with `law`. `rate(u, v)` gives ln(gamma0) of an
+/// edge; `frozen` is empty or one flag per vertex; `changed` is empty (every
+/// edge starts in the queue) or one flag per vertex (local regrading: only the
+/// edges of the flagged vertices start in the queue, still in canonical
+/// order); `on_progress(visits, queued)` is called after every `edges` visits.
+template <class Law, int Dimension, class GrowthRate, class Progress>
+Worklist_result run_worklist(const Edge_graph<Dimension>& g, const Edge_table& edges, const Law& law,
+                             const Gradation_settings& settings, const GrowthRate& rate,
+                             const std::vector<unsigned char>& frozen,
+                             const std::vector<unsigned char>& changed,
+                             std::vector<typename Law::Metric>& values, std::size_t maximum_visits,
+                             Progress&& on_progress)
+{
+  const std::size_t n = g.number_of_vertices(), m = edges.size();
+  Worklist_result result;
+  if(m == 0)
+    return result;
+  Worklist_state<Law> state(n, m);
+  std::vector<std::uint32_t> ring(m);
+  std::size_t count = 0;
+  for(std::size_t e = 0; e < m; ++e)
+    if(changed.empty() || changed[edges.first[e]] || changed[edges.second[e]]) {
+      ring[count++] = std::uint32_t(e);
+      state.queued[e] = 1;
+    }
+  result.converged = run_queue(g, edges, law, settings, rate, frozen, values, state, ring, count, Every_edge(),
+                               Ignore_change(), maximum_visits, result.edge_visits, on_progress);
+  result.stalled_edges = state.number_of_stalled_edges();
+  if(result.stalled_edges > 0)
     result.converged = false;
   return result;
 }

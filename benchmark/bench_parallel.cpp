@@ -1,0 +1,404 @@
+// Copyright (c) 2026 The Mesh_gradation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The parallel traversal (CGAL::Parallel_tag) against the serial one, measured
+// in the same run, on meshes of about a million vertices:
+//  - the structured cube of examples/structured_cube_mesh.h, n = 32..128,
+//  - a Delaunay_triangulation_3 of uniform random points,
+//  - a Mesh_3 mesh of a polyhedral domain (--mesh3 file.off),
+// and three fields: the isotropic min-size field (grade_size_field), the
+// seed's example 1 on the mesh's bounding box scaled to the unit cube, and
+// randomly rotated ellipsoids (both grade_metric_field, seed law).
+// The Delaunay and Mesh_3 meshes are copied into a plain edge list (points and
+// vertex pairs, in the triangulation's vertex order) so that both runs time
+// the gradation, not CGAL's traversal of a triangulation.
+//
+// For each case: median (min–max) of --runs calls on a fresh copy of the
+// field, serial and parallel, their ratio, edge visits per edge, modified
+// vertices, extra peak memory; scalar results compared bit for bit with the
+// serial ones; tensor results compared bit for bit between 1 thread and all
+// threads (determinism), and checked for SPD and never coarser.
+//
+// Usage: bench_parallel [--n 32,64,100,128] [--points 1000000] [--mesh3 file.off]
+//                       [--mesh3-size s] [--fields size,example1,ellipsoids]
+//                       [--gamma 1.5] [--runs 5] [--seed S]
+
+#include "structured_cube_mesh.h"
+
+#include "measurement.h"
+
+#include <CGAL/Mesh_gradation.h>
+
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Mesh_complex_3_in_triangulation_3.h>
+#include <CGAL/Mesh_criteria_3.h>
+#include <CGAL/Mesh_triangulation_3.h>
+#include <CGAL/Polyhedral_mesh_domain_3.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/make_mesh_3.h>
+
+#include <boost/property_map/property_map.hpp>
+#include <boost/range/irange.hpp>
+
+#include <tbb/task_arena.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace MG = CGAL::Mesh_gradation;
+typedef Eigen::Matrix3d Metric;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+using namespace measurement;
+
+// ---------------------------------------------------------------------------
+// A mesh as points and vertex pairs.
+
+struct Edge_list_mesh
+{
+  std::vector<K::Point_3> points;
+  std::vector<std::pair<std::uint32_t, std::uint32_t> > edges;
+};
+
+struct Edge_list_point_map
+{
+  typedef std::size_t key_type;
+  typedef K::Point_3 value_type;
+  typedef const K::Point_3& reference;
+  typedef boost::readable_property_map_tag category;
+  const Edge_list_mesh* mesh;
+  friend reference get(const Edge_list_point_map& m, std::size_t v) { return m.mesh->points[v]; }
+};
+
+namespace CGAL {
+namespace Mesh_gradation {
+template <>
+struct Gradation_graph_traits<Edge_list_mesh>
+{
+  typedef std::size_t vertex_descriptor;
+  static boost::integer_range<std::size_t> vertices(const Edge_list_mesh& m)
+  {
+    return boost::irange(std::size_t(0), m.points.size());
+  }
+  template <class F>
+  static void for_each_edge(const Edge_list_mesh& m, F&& f)
+  {
+    for(const auto& e : m.edges)
+      f(std::size_t(e.first), std::size_t(e.second));
+  }
+  static Edge_list_point_map vertex_point_map(const Edge_list_mesh& m) { return Edge_list_point_map{&m}; }
+};
+} // namespace Mesh_gradation
+} // namespace CGAL
+
+/// The finite vertices and edges of a 3D triangulation, in its vertex order.
+template <class Triangulation>
+Edge_list_mesh edge_list_of(const Triangulation& tr)
+{
+  Edge_list_mesh m;
+  std::unordered_map<typename Triangulation::Vertex_handle, std::uint32_t> number;
+  for(auto v : tr.finite_vertex_handles()) {
+    number[v] = std::uint32_t(m.points.size());
+    const auto& p = v->point();
+    m.points.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+  for(const auto& e : tr.finite_edges())
+    m.edges.emplace_back(number[e.first->vertex(e.second)], number[e.first->vertex(e.third)]);
+  return m;
+}
+
+// ---------------------------------------------------------------------------
+
+struct Options
+{
+  std::vector<double> n{32, 64, 100, 128};
+  std::vector<double> points{1000000};
+  std::string mesh3;
+  double mesh3_size = 0.004;
+  std::vector<std::string> fields{"size", "example1", "ellipsoids"};
+  double gamma0 = 1.5;
+  int runs = 5;
+  unsigned seed = 20261214;
+};
+
+[[noreturn]] void usage(const char* program)
+{
+  std::fprintf(stderr,
+               "usage: %s [--n 32,64,100,128] [--points 1000000] [--mesh3 file.off] [--mesh3-size s]\n"
+               "          [--fields size,example1,ellipsoids] [--gamma 1.5] [--runs 5] [--seed S]\n"
+               "  --n 0 / --points 0: no cube / no Delaunay; --mesh3-size: Mesh_3's cell size,\n"
+               "  relative to the domain's bounding-box diagonal\n",
+               program);
+  std::exit(2);
+}
+
+Options parse(int argc, char** argv)
+{
+  Options o;
+  for(int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if(i + 1 >= argc)
+      usage(argv[0]);
+    const std::string value = argv[++i];
+    if(a == "--n")
+      o.n = parse_list(value);
+    else if(a == "--points")
+      o.points = parse_list(value);
+    else if(a == "--mesh3")
+      o.mesh3 = value;
+    else if(a == "--mesh3-size")
+      o.mesh3_size = std::atof(value.c_str());
+    else if(a == "--fields") {
+      o.fields.clear();
+      std::stringstream s(value);
+      std::string f;
+      while(std::getline(s, f, ','))
+        o.fields.push_back(f);
+    } else if(a == "--gamma")
+      o.gamma0 = std::atof(value.c_str());
+    else if(a == "--runs")
+      o.runs = std::atoi(value.c_str());
+    else if(a == "--seed")
+      o.seed = unsigned(std::atol(value.c_str()));
+    else
+      usage(argv[0]);
+  }
+  if(!(o.gamma0 > 1) || o.runs < 1 || !(o.mesh3_size > 0))
+    usage(argv[0]);
+  for(const std::string& f : o.fields)
+    if(f != "size" && f != "example1" && f != "ellipsoids")
+      usage(argv[0]);
+  return o;
+}
+
+// ---------------------------------------------------------------------------
+// Fields, by vertex number.
+
+template <class Point>
+std::vector<Metric> example_1_field(const std::vector<Point>& points)
+{
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for(const Point& p : points)
+    for(int i = 0; i < 3; ++i) {
+      lo[i] = (std::min)(lo[i], CGAL::to_double(p[i]));
+      hi[i] = (std::max)(hi[i], CGAL::to_double(p[i]));
+    }
+  std::vector<Metric> M;
+  M.reserve(points.size());
+  for(const Point& p : points) {
+    double x[3];
+    for(int i = 0; i < 3; ++i)
+      x[i] = (CGAL::to_double(p[i]) - lo[i]) / (hi[i] - lo[i]);
+    M.push_back(diagonal_metric(example_1_sizes(Cube_mesh::Point(x[0], x[1], x[2]))));
+  }
+  return M;
+}
+
+std::vector<Metric> ellipsoid_field(std::size_t n, unsigned seed)
+{
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> uniform(0, 1);
+  std::normal_distribution<double> gaussian;
+  std::vector<Metric> M(n);
+  for(std::size_t i = 0; i < n; ++i) {
+    const double h = 0.01 + 0.1 * uniform(rng);
+    const double a = uniform(rng), b = uniform(rng);
+    const Eigen::Vector3d size(h, h * (1 + 4 * a), h * (1 + 20 * b));
+    const double qw = gaussian(rng), qx = gaussian(rng), qy = gaussian(rng), qz = gaussian(rng);
+    const Metric R = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix();
+    const Metric S = R * size.cwiseProduct(size).cwiseInverse().asDiagonal() * R.transpose();
+    M[i] = 0.5 * (S + S.transpose());
+  }
+  return M;
+}
+
+std::vector<double> min_sizes(const std::vector<Metric>& M)
+{
+  std::vector<double> h(M.size());
+  for(std::size_t i = 0; i < M.size(); ++i)
+    h[i] = 1 / std::sqrt(Eigen::SelfAdjointEigenSolver<Metric>(M[i], Eigen::EigenvaluesOnly).eigenvalues()[2]);
+  return h;
+}
+
+// ---------------------------------------------------------------------------
+
+struct Side
+{
+  Timing time;
+  MG::Gradation_report report;
+  double extra_mib = 0;
+};
+
+/// Times `call(field)` on fresh copies of `input`; the last result stays in `field`.
+template <class Value, class Call>
+Side time_runs(const std::vector<Value>& input, std::vector<Value>& field, int runs, const Call& call)
+{
+  Side side;
+  std::vector<double> times;
+  for(int r = 0; r < runs; ++r) {
+    field = input;
+    Memory_phase memory;
+    const auto start = Clock::now();
+    side.report = call();
+    times.push_back(seconds_since(start));
+    side.extra_mib = (std::max)(side.extra_mib, memory.extra());
+  }
+  side.time = Timing(times);
+  return side;
+}
+
+void print_row(const char* field, const Side& s, const Side& p, const std::string& check)
+{
+  const double m = double(s.report.number_of_edges);
+  std::printf("| %s | %s | %s | **%.2f** | %.2f / %.2f | %zu / %zu | %.0f / %.0f | %s |\n", field,
+              s.time.str().c_str(), p.time.str().c_str(), s.time.median / p.time.median,
+              double(s.report.edge_visits) / m, double(p.report.edge_visits) / m, s.report.modified_vertices,
+              p.report.modified_vertices, s.extra_mib, p.extra_mib, check.c_str());
+  std::fflush(stdout);
+}
+
+template <class Mesh, class Points>
+bool bench_mesh(const Mesh& mesh, const Points& points, const Options& o)
+{
+  const std::size_t n = points.size();
+  const auto identity = boost::typed_identity_property_map<std::size_t>();
+  const auto np = MG::parameters::gradation_ratio(o.gamma0);
+  std::printf("| field | serial, ms | parallel, ms | speed-up | visits/edge (serial / parallel) "
+              "| modified vertices (s / p) | extra peak MiB (s / p) | check |\n"
+              "|---|---|---|---|---|---|---|---|\n");
+  bool ok = true;
+  const std::vector<Metric> ellipsoids = ellipsoid_field(n, o.seed);
+  for(const std::string& f : o.fields) {
+    if(f == "size") {
+      const std::vector<double> input = min_sizes(ellipsoids);
+      std::vector<double> field, serial;
+      const Side s = time_runs(input, field, o.runs, [&] {
+        return MG::grade_size_field(mesh, boost::make_iterator_property_map(field.begin(), identity), np);
+      });
+      serial = field;
+      const Side p = time_runs(input, field, o.runs, [&] {
+        return MG::grade_size_field<CGAL::Parallel_tag>(mesh, boost::make_iterator_property_map(field.begin(), identity),
+                                                        np);
+      });
+      const bool equal = field == serial;
+      ok = ok && equal;
+      print_row("min size (ellipsoids)", s, p, equal ? "equal bit for bit" : "**DIFFERENT**");
+    } else {
+      const std::vector<Metric> input = f == "example1" ? example_1_field(points) : ellipsoids;
+      std::vector<Metric> field;
+      const Side s = time_runs(input, field, o.runs, [&] {
+        return MG::grade_metric_field(mesh, boost::make_iterator_property_map(field.begin(), identity), np);
+      });
+      const std::vector<Metric> serial = field;
+      const Side p = time_runs(input, field, o.runs, [&] {
+        return MG::grade_metric_field<CGAL::Parallel_tag>(mesh, boost::make_iterator_property_map(field.begin(), identity),
+                                                          np);
+      });
+      // Determinism: one thread gives the same tensors.
+      std::vector<Metric> single = input;
+      tbb::task_arena(1).execute([&] {
+        MG::grade_metric_field<CGAL::Parallel_tag>(mesh, boost::make_iterator_property_map(single.begin(), identity), np);
+      });
+      std::size_t not_spd = 0, coarser = 0, differ = 0;
+      for(std::size_t i = 0; i < n; ++i) {
+        const Eigen::SelfAdjointEigenSolver<Metric> e(field[i], Eigen::EigenvaluesOnly);
+        not_spd += !(field[i].allFinite() && e.eigenvalues()[0] > 0);
+        // Never coarser: M_out - M_in >= 0, relative to M_in's largest eigenvalue.
+        const double scale = Eigen::SelfAdjointEigenSolver<Metric>(input[i], Eigen::EigenvaluesOnly).eigenvalues()[2];
+        coarser += Eigen::SelfAdjointEigenSolver<Metric>(field[i] - input[i], Eigen::EigenvaluesOnly).eigenvalues()[0] <
+                   -1e-9 * scale;
+        differ += !(field[i] == serial[i]);
+      }
+      const bool deterministic = single == field;
+      ok = ok && deterministic && not_spd == 0 && coarser == 0 && p.report.converged;
+      char check[160];
+      std::snprintf(check, sizeof check, "%s; not SPD %zu, coarser %zu; %zu differ from serial",
+                    deterministic ? "1 thread = 2 threads" : "**1 thread != 2 threads**", not_spd, coarser, differ);
+      print_row(f == "example1" ? "seed example 1" : "rotated ellipsoids", s, p, check);
+    }
+  }
+  std::printf("\n");
+  return ok;
+}
+
+bool bench_cube(int n, const Options& o)
+{
+  const Cube_mesh cube(n);
+  std::printf("### Cube, n = %d: %zu vertices, %zu blocks\n\n", n, cube.points.size(),
+              MG::internal::Vertex_blocks(cube.points.size()).count());
+  return bench_mesh(cube, cube.points, o);
+}
+
+bool bench_delaunay(std::size_t number_of_points, const Options& o)
+{
+  std::mt19937_64 rng(o.seed + 1);
+  std::uniform_real_distribution<double> uniform(0, 1);
+  std::vector<K::Point_3> points;
+  for(std::size_t i = 0; i < number_of_points; ++i) {
+    const double x = uniform(rng), y = uniform(rng), z = uniform(rng);
+    points.emplace_back(x, y, z);
+  }
+  const auto start = Clock::now();
+  const Edge_list_mesh mesh = edge_list_of(CGAL::Delaunay_triangulation_3<K>(points.begin(), points.end()));
+  std::printf("### Delaunay_triangulation_3 of %zu random points: %zu edges, %zu blocks (built in %.1f s)\n\n",
+              mesh.points.size(), mesh.edges.size(), MG::internal::Vertex_blocks(mesh.points.size()).count(),
+              seconds_since(start));
+  return bench_mesh(mesh, mesh.points, o);
+}
+
+bool bench_mesh_3(const Options& o)
+{
+  typedef CGAL::Polyhedron_3<K> Polyhedron;
+  typedef CGAL::Polyhedral_mesh_domain_3<Polyhedron, K> Domain;
+  typedef CGAL::Mesh_triangulation_3<Domain, CGAL::Default, CGAL::Parallel_tag>::type Tr;
+  typedef CGAL::Mesh_complex_3_in_triangulation_3<Tr> C3t3;
+  typedef CGAL::Mesh_criteria_3<Tr> Criteria;
+  Polyhedron polyhedron;
+  std::ifstream in(o.mesh3);
+  if(!(in >> polyhedron) || polyhedron.empty()) {
+    std::fprintf(stderr, "cannot read %s\n", o.mesh3.c_str());
+    return false;
+  }
+  const Domain domain(polyhedron);
+  const auto box = domain.bbox();
+  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                    CGAL::square(box.zmax() - box.zmin()));
+  const double size = o.mesh3_size * diagonal;
+  namespace P = CGAL::parameters;
+  const Criteria criteria(P::facet_angle = 25, P::facet_size = size, P::facet_distance = size / 10,
+                          P::cell_radius_edge_ratio = 3, P::cell_size = size);
+  const auto start = Clock::now();
+  const C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, P::no_perturb(), P::no_exude());
+  const Edge_list_mesh mesh = edge_list_of(c3t3.triangulation());
+  std::printf("### Mesh_3 of %s, cell size %g x diagonal: %zu vertices, %zu edges, %zu blocks (meshed in %.1f s)\n\n",
+              o.mesh3.c_str(), o.mesh3_size, mesh.points.size(), mesh.edges.size(),
+              MG::internal::Vertex_blocks(mesh.points.size()).count(), seconds_since(start));
+  return bench_mesh(mesh, mesh.points, o);
+}
+
+int main(int argc, char** argv)
+{
+  const Options o = parse(argc, argv);
+  std::printf("bench_parallel: gamma0 %g, %d runs, %d threads available\n\n", o.gamma0, o.runs,
+              tbb::this_task_arena::max_concurrency());
+  bool ok = true;
+  for(double n : o.n)
+    if(n > 0)
+      ok = bench_cube(int(n), o) && ok;
+  for(double p : o.points)
+    if(p > 0)
+      ok = bench_delaunay(std::size_t(p), o) && ok;
+  if(!o.mesh3.empty())
+    ok = bench_mesh_3(o) && ok;
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}

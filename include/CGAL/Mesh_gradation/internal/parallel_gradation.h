@@ -1,0 +1,285 @@
+// Copyright (c) 2026 The Mesh_gradation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The parallel traversal (CGAL::Parallel_tag). The vertices are cut into
+// blocks of consecutive numbers, and every edge belongs to one *scope*:
+//  - the inside of a block (both ends in it),
+//  - the seam between two consecutive blocks,
+//  - the rest (edges between blocks further apart).
+// A round runs four phases: the insides of all blocks, the even seams, the odd
+// seams, the rest. The scopes of one phase share no vertex, so each runs the
+// serial algorithm on its own edges in its own thread, with no lock and no
+// race; a scope starts with its edges that have an end changed since it last
+// ran, in canonical order. Rounds repeat until one changes nothing.
+//
+// Determinism: the blocks depend on the number of vertices only, and each
+// scope's run only on what the earlier phases left, so the result is the same
+// whatever the number of threads and the scheduling. For sizes, the fixed
+// point of the per-edge law is unique (rounding is monotone), so the result is
+// the serial one bit for bit; for tensors the fixed point depends on the
+// order, and the result is another one that meets the same invariants.
+// Meshes whose numbering follows space (CGAL sorts points along a Hilbert
+// curve on insertion; structured meshes are numbered by rows) have few edges
+// outside the insides of blocks.
+
+#ifndef CGAL_MESH_GRADATION_INTERNAL_PARALLEL_GRADATION_H
+#define CGAL_MESH_GRADATION_INTERNAL_PARALLEL_GRADATION_H
+
+#include <CGAL/Mesh_gradation/internal/Edge_graph.h>
+#include <CGAL/Mesh_gradation/internal/exact_size_gradation.h>
+#include <CGAL/Mesh_gradation/internal/worklist_gradation.h>
+
+#include <CGAL/tags.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <type_traits>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_gradation {
+namespace internal {
+
+/// Whether a concurrency tag asks for the parallel traversal.
+template <class ConcurrencyTag>
+constexpr bool parallel_traversal()
+{
+  constexpr bool parallel = std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value;
+#ifndef CGAL_LINKED_WITH_TBB
+  static_assert(!parallel, "Parallel_tag is enabled but TBB is unavailable.");
+#endif
+  return parallel;
+}
+
+/// Blocks of consecutive vertex numbers, and the scopes of the edges.
+/// Scopes 0..count-1: the insides of the blocks; count + b: the seam between
+/// blocks b and b + 1; 2 count - 1: the rest.
+class Vertex_blocks
+{
+public:
+  // At most 16 blocks (enough work per phase for a few threads, few seams),
+  // at least 8192 vertices each; a power of two, so a block is a shift away.
+  static constexpr std::size_t maximum_count = 16;
+  static constexpr int minimum_shift = 13;
+
+  explicit Vertex_blocks(std::size_t n) : n_(n)
+  {
+    shift_ = minimum_shift;
+    while((std::size_t(1) << shift_) * maximum_count < n)
+      ++shift_;
+    count_ = (std::max)(std::size_t(1), (n + (std::size_t(1) << shift_) - 1) >> shift_);
+  }
+
+  std::size_t count() const { return count_; }
+  std::size_t number_of_scopes() const { return 2 * count_; }
+  std::size_t rest() const { return 2 * count_ - 1; }
+
+  std::size_t scope(std::uint32_t u, std::uint32_t v) const
+  {
+    std::size_t a = u >> shift_, b = v >> shift_;
+    if(a > b)
+      std::swap(a, b);
+    return a == b ? a : (b == a + 1 ? count_ + a : rest());
+  }
+
+  /// The vertices of block `b`: [first, last).
+  void block_range(std::size_t b, std::size_t& first, std::size_t& last) const
+  {
+    first = b << shift_;
+    last = (std::min)(n_, (b + 1) << shift_);
+  }
+
+  /// The scopes of phase 0 (insides), 1 (even seams), 2 (odd seams), 3 (rest).
+  std::vector<std::size_t> scopes_of_phase(int phase) const
+  {
+    std::vector<std::size_t> scopes;
+    if(phase == 0)
+      for(std::size_t b = 0; b < count_; ++b)
+        scopes.push_back(b);
+    else if(phase == 1 || phase == 2)
+      for(std::size_t b = std::size_t(phase - 1); b + 1 < count_; b += 2)
+        scopes.push_back(count_ + b);
+    else if(count_ > 1)
+      scopes.push_back(rest());
+    return scopes;
+  }
+
+private:
+  std::size_t n_, count_;
+  int shift_;
+};
+
+/// Calls f(i) for i in [0, k), on as many threads as TBB gives.
+template <class F>
+void for_each_index_in_parallel(std::size_t k, const F& f)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, k, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+    for(std::size_t i = r.begin(); i != r.end(); ++i)
+      f(i);
+  });
+#else
+  for(std::size_t i = 0; i < k; ++i)
+    f(i);
+#endif
+}
+
+/// The rounds of phases, for either kind of field. `run_scope(scope, phase_id,
+/// budget, visits)` runs one scope and returns whether it changed a vertex
+/// (whose stamp it then sets to phase_id); it sets `finished` to false if the
+/// budget stopped it. Returns whether the cap stopped the run.
+template <class RunScope, class Progress>
+bool run_rounds(const Vertex_blocks& blocks, std::size_t maximum_visits, std::size_t& total_visits,
+                const RunScope& run_scope, Progress&& on_progress)
+{
+  int phase_id = 0;
+  for(;;) {
+    bool changed = false;
+    for(int phase = 0; phase < 4; ++phase) {
+      const std::vector<std::size_t> scopes = blocks.scopes_of_phase(phase);
+      ++phase_id;
+      std::vector<std::size_t> visits(scopes.size(), 0);
+      std::vector<unsigned char> scope_changed(scopes.size(), 0), finished(scopes.size(), 1);
+      // Each scope may spend what is left of the cap: the total can pass the
+      // cap by what the other scopes of the last phase spent.
+      const std::size_t budget = maximum_visits - total_visits;
+      for_each_index_in_parallel(scopes.size(), [&](std::size_t i) {
+        bool scope_finished = true;
+        scope_changed[i] = run_scope(scopes[i], phase_id, budget, visits[i], scope_finished);
+        finished[i] = scope_finished;
+      });
+      for(std::size_t i = 0; i < scopes.size(); ++i) {
+        total_visits += visits[i];
+        changed = changed || scope_changed[i];
+      }
+      on_progress(total_visits, std::size_t(0));
+      if(std::find(finished.begin(), finished.end(), 0) != finished.end() || total_visits >= maximum_visits)
+        return true;
+    }
+    if(!changed)
+      return false;
+  }
+}
+
+/// The parallel version of run_worklist(), same arguments and guarantees but
+/// the processing order (see the top of this file).
+template <class Law, int Dimension, class GrowthRate, class Progress>
+Worklist_result run_worklist_in_parallel(const Edge_graph<Dimension>& g, const Edge_table& edges,
+                                         const Law& law, const Gradation_settings& settings,
+                                         const GrowthRate& rate, const std::vector<unsigned char>& frozen,
+                                         const std::vector<unsigned char>& changed,
+                                         std::vector<typename Law::Metric>& values,
+                                         std::size_t maximum_visits, Progress&& on_progress)
+{
+  const std::size_t n = g.number_of_vertices(), m = edges.size();
+  Worklist_result result;
+  if(m == 0)
+    return result;
+  const Vertex_blocks blocks(n);
+  const std::size_t number_of_scopes = blocks.number_of_scopes();
+  std::vector<std::vector<std::uint32_t> > scope_edges(number_of_scopes), rings(number_of_scopes);
+  for(std::size_t e = 0; e < m; ++e)
+    scope_edges[blocks.scope(edges.first[e], edges.second[e])].push_back(std::uint32_t(e));
+  for(std::size_t s = 0; s < number_of_scopes; ++s)
+    rings[s].resize(scope_edges[s].size());
+
+  Worklist_state<Law> state(n, m);
+  // The phase that last changed each vertex (0: the input; -1 for the
+  // vertices a local regrading need not look at), and that last ran each scope.
+  std::vector<int> stamp(n, changed.empty() ? 0 : -1);
+  for(std::size_t v = 0; v < changed.size(); ++v)
+    if(changed[v])
+      stamp[v] = 0;
+  std::vector<int> last_run(number_of_scopes, -1);
+
+  const auto run_scope = [&](std::size_t s, int phase_id, std::size_t budget, std::size_t& visits,
+                             bool& finished) {
+    std::vector<std::uint32_t>& ring = rings[s];
+    std::size_t count = 0;
+    for(const std::uint32_t e : scope_edges[s])
+      if((std::max)(stamp[edges.first[e]], stamp[edges.second[e]]) > last_run[s]) {
+        state.queued[e] = 1;
+        ring[count++] = e;
+      }
+    bool scope_changed = false;
+    const auto in_scope = [&](std::uint32_t e) { return blocks.scope(edges.first[e], edges.second[e]) == s; };
+    const auto on_change = [&](std::uint32_t v) {
+      stamp[v] = phase_id;
+      scope_changed = true;
+    };
+    finished = run_queue(g, edges, law, settings, rate, frozen, values, state, ring, count, in_scope, on_change,
+                         budget, visits, [](std::size_t, std::size_t) {});
+    last_run[s] = phase_id;
+    return scope_changed;
+  };
+  const bool capped = run_rounds(blocks, maximum_visits, result.edge_visits, run_scope, on_progress);
+  result.stalled_edges = state.number_of_stalled_edges();
+  result.converged = !capped && result.stalled_edges == 0;
+  return result;
+}
+
+/// The parallel version of grade_sizes_exactly(): the same result, bit for bit.
+template <int Dimension, class GrowthRate>
+std::size_t grade_sizes_in_parallel(const Edge_graph<Dimension>& graph, const GrowthRate& rate,
+                                    const std::vector<unsigned char>& frozen, std::vector<double>& h,
+                                    const std::vector<unsigned char>& seeds = {})
+{
+  const std::size_t n = graph.number_of_vertices();
+  const Vertex_blocks blocks(n);
+  std::vector<int> stamp(n, seeds.empty() ? 0 : -1);
+  for(std::size_t v = 0; v < seeds.size(); ++v)
+    if(seeds[v])
+      stamp[v] = 0;
+  std::vector<int> last_run(blocks.number_of_scopes(), -1);
+
+  // The vertices with an arc in each seam and in the rest: a block's inside
+  // has all the block's vertices, a seam only those along the cut.
+  std::vector<std::vector<std::uint32_t> > ends(blocks.number_of_scopes());
+  for(std::uint32_t u = 0; u < n; ++u)
+    for(std::size_t a = graph.row_begin[u]; a < graph.row_begin[u + 1]; ++a) {
+      const std::size_t s = blocks.scope(u, graph.arc_target[a]);
+      if(s >= blocks.count() && (ends[s].empty() || ends[s].back() != u))
+        ends[s].push_back(u);
+    }
+
+  const auto run_scope = [&](std::size_t s, int phase_id, std::size_t, std::size_t& visits, bool&) {
+    const int since = last_run[s];
+    const auto for_each_seed = [&](const auto& f) {
+      if(s < blocks.count()) {
+        std::size_t first, last;
+        blocks.block_range(s, first, last);
+        for(std::size_t v = first; v < last; ++v)
+          if(stamp[v] > since)
+            f(std::uint32_t(v));
+      } else {
+        for(const std::uint32_t v : ends[s])
+          if(stamp[v] > since)
+            f(v);
+      }
+    };
+    bool scope_changed = false;
+    const auto in_scope = [&](std::uint32_t u, std::uint32_t v) { return blocks.scope(u, v) == s; };
+    const auto on_lowered = [&](std::uint32_t v) {
+      stamp[v] = phase_id;
+      scope_changed = true;
+    };
+    visits += grade_sizes_from(graph, rate, frozen, h, for_each_seed, in_scope, on_lowered);
+    last_run[s] = phase_id;
+    return scope_changed;
+  };
+  std::size_t visits = 0;
+  run_rounds(blocks, std::size_t(-1), visits, run_scope, [](std::size_t, std::size_t) {});
+  return visits;
+}
+
+} // namespace internal
+} // namespace Mesh_gradation
+} // namespace CGAL
+
+#endif // CGAL_MESH_GRADATION_INTERNAL_PARALLEL_GRADATION_H

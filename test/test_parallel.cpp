@@ -1,0 +1,300 @@
+// Copyright (c) 2026 The Mesh_gradation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The parallel traversal (CGAL::Parallel_tag, TBB):
+//  - sizes: the result equals the serial one bit for bit (the fixed point is
+//    unique), with every option, on a numbering that follows space (the cube)
+//    and on a random one (most edges then join blocks far apart);
+//  - tensors: the same result on 1, 2 and 4 threads, bit for bit, and every
+//    ALGORITHM.md section 6 invariant met (the result may differ from the
+//    serial one: the tensor fixed point depends on the order);
+//  - below one block (8192 vertices) the parallel run is the serial one;
+//  - the visit cap stops a parallel run too, deterministically.
+
+#include "test_harness.h"
+#include "tensor_helpers.h"
+#include "graph_helpers.h"
+#include "fuzz/invariant_checks.h"
+#include "structured_cube_mesh.h"
+
+#include <CGAL/Mesh_gradation.h>
+
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <utility>
+#include <vector>
+
+namespace MG = CGAL::Mesh_gradation;
+typedef MG::Eigen_metric_kernel<double, 3> K3;
+typedef Eigen::Matrix3d Metric;
+
+namespace {
+
+template <class F>
+auto on_threads(int threads, F&& f)
+{
+  // More threads than cores is allowed: the result must not depend on it.
+  tbb::global_control allow(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+  tbb::task_arena arena(threads);
+  return arena.execute(f);
+}
+
+template <class T>
+std::size_t count_differences(const std::vector<T>& a, const std::vector<T>& b)
+{
+  std::size_t d = 0;
+  for(std::size_t i = 0; i < a.size(); ++i)
+    d += !(a[i] == b[i]);
+  return d;
+}
+
+std::vector<double> random_sizes(std::size_t n, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(std::log(0.002), std::log(0.2));
+  std::vector<double> h(n);
+  for(double& x : h)
+    x = std::exp(u(rng));
+  return h;
+}
+
+auto cube_size_map(std::vector<double>& h)
+{
+  return boost::make_iterator_property_map(h.begin(), boost::typed_identity_property_map<std::size_t>());
+}
+
+// A Delaunay graph whose vertices are numbered at random: most edges between
+// blocks then join blocks that are not consecutive (the serial "rest" phase).
+struct Shuffled_delaunay
+{
+  std::vector<graph_helpers::Point_3> points;
+  std::vector<std::pair<std::size_t, std::size_t> > edges;
+  graph_helpers::Graph g;
+
+  Shuffled_delaunay(int n, unsigned seed)
+  {
+    const graph_helpers::Delaunay_3_case c = graph_helpers::random_delaunay_3(n, seed);
+    std::vector<std::size_t> new_number(c.points.size());
+    std::iota(new_number.begin(), new_number.end(), std::size_t(0));
+    std::mt19937 rng(seed + 1);
+    std::shuffle(new_number.begin(), new_number.end(), rng);
+    points.resize(c.points.size());
+    for(std::size_t i = 0; i < c.points.size(); ++i)
+      points[new_number[i]] = c.points[i];
+    for(const auto& e : c.edges)
+      edges.emplace_back(new_number[e.first], new_number[e.second]);
+    g = graph_helpers::Graph(points.size());
+    for(const auto& e : edges)
+      boost::add_edge(e.first, e.second, g);
+  }
+};
+
+} // namespace
+
+TEST_CASE("parallel sizes equal the serial ones bit for bit on the cube")
+{
+  const Cube_mesh cube(40); // 68 921 vertices: 9 blocks
+  CHECK(MG::internal::Vertex_blocks(cube.points.size()).count() == 9);
+  for(const double gamma0 : {1.2, 1.5, 3.0}) {
+    const std::vector<double> input = random_sizes(cube.points.size(), 7);
+    std::vector<double> serial = input, parallel = input;
+    const auto np = MG::parameters::gradation_ratio(gamma0);
+    const MG::Gradation_report rs = MG::grade_size_field(cube, cube_size_map(serial), np);
+    const MG::Gradation_report rp = on_threads(2, [&] {
+      return MG::grade_size_field<CGAL::Parallel_tag>(cube, cube_size_map(parallel), np);
+    });
+    CHECK(count_differences(serial, parallel) == 0);
+    CHECK(rp.modified_vertices == rs.modified_vertices && rp.modified_vertices > 0);
+    CHECK(rp.converged && rp.number_of_edges == rs.number_of_edges);
+    // Each block starts from all its vertices, then only what the seams change.
+    CHECK(rp.edge_visits >= rs.edge_visits);
+  }
+}
+
+TEST_CASE("parallel sizes equal the serial ones with every option, on a random numbering")
+{
+  const Shuffled_delaunay d(30000, 11);
+  const std::size_t n = d.points.size();
+  CHECK(MG::internal::Vertex_blocks(n).count() == 4);
+  const auto points = graph_helpers::point_map(d.points, d.g);
+  const auto index = get(boost::vertex_index, d.g);
+  std::mt19937 rng(5);
+  std::vector<double> ratio(n);
+  std::vector<char> frozen(n);
+  for(std::size_t i = 0; i < n; ++i) {
+    ratio[i] = 1.1 + 2.0 * std::generate_canonical<double, 53>(rng);
+    frozen[i] = rng() % 50 == 0;
+  }
+  const auto ratio_map = boost::make_iterator_property_map(ratio.begin(), index);
+  const auto frozen_map = boost::make_iterator_property_map(frozen.begin(), index);
+  const std::vector<double> input = random_sizes(n, 3);
+
+  const auto compare = [&](const auto& np, std::vector<double> start) {
+    std::vector<double> serial = start, parallel = start;
+    const MG::Gradation_report rs =
+      MG::grade_size_field(d.g, boost::make_iterator_property_map(serial.begin(), index), np);
+    const MG::Gradation_report rp = on_threads(2, [&] {
+      return MG::grade_size_field<CGAL::Parallel_tag>(d.g, boost::make_iterator_property_map(parallel.begin(), index),
+                                                      np);
+    });
+    CHECK(count_differences(serial, parallel) == 0);
+    CHECK(rp.modified_vertices == rs.modified_vertices && rp.modified_vertices > 0);
+    return serial;
+  };
+  compare(MG::parameters::vertex_point_map(points).gradation_ratio(1.4), input);
+  compare(MG::parameters::vertex_point_map(points).vertex_gradation_ratio_map(ratio_map), input);
+  compare(MG::parameters::vertex_point_map(points).vertex_is_frozen_map(frozen_map).gradation_ratio(1.3), input);
+  compare(MG::parameters::vertex_point_map(points)
+            .vertex_is_frozen_map(frozen_map)
+            .frozen_vertex_gradation_ratio(2.0)
+            .gradation_ratio(1.3),
+          input);
+  // Local regrading: a graded field, then smaller sizes at a few vertices.
+  std::vector<double> graded = compare(MG::parameters::vertex_point_map(points).gradation_ratio(1.4), input);
+  std::vector<std::size_t> changed;
+  for(std::size_t i = 0; i < n; i += 997) {
+    graded[i] *= 0.01;
+    changed.push_back(i);
+  }
+  compare(MG::parameters::vertex_point_map(points).gradation_ratio(1.4).changed_vertices(changed), graded);
+}
+
+namespace {
+
+struct Tensor_run
+{
+  std::vector<Metric> M;
+  MG::Gradation_report report;
+};
+
+template <class Graph, class NP>
+Tensor_run grade_tensors_in_parallel(const Graph& g, const std::vector<Metric>& input, const NP& np, int threads)
+{
+  Tensor_run r{input, {}};
+  r.report = on_threads(threads, [&] {
+    return MG::grade_metric_field<CGAL::Parallel_tag>(
+      g, boost::make_iterator_property_map(r.M.begin(), boost::typed_identity_property_map<std::size_t>()), np);
+  });
+  return r;
+}
+
+template <class Point>
+void check_invariants(const std::vector<Point>& x, const std::vector<std::pair<std::size_t, std::size_t> >& edges,
+                      const std::vector<Metric>& input, const Tensor_run& r, double gamma0)
+{
+  CHECK(r.report.converged && r.report.stalled_edges == 0);
+  std::size_t not_spd = 0, coarser = 0;
+  for(std::size_t i = 0; i < input.size(); ++i) {
+    not_spd += !invariant_checks::is_finite_spd(r.M[i]);
+    coarser += !(invariant_checks::worst_coarsening(input[i], r.M[i]) > -1e-9);
+  }
+  CHECK(not_spd == 0);
+  CHECK(coarser == 0);
+  std::vector<Eigen::Vector3d> points;
+  for(const Point& p : x)
+    points.emplace_back(p.x(), p.y(), p.z());
+  CHECK(invariant_checks::law_bound_violations(MG::Seed_gradation_law<K3>(), points, edges, r.M, gamma0) == 0);
+}
+
+} // namespace
+
+TEST_CASE("parallel tensors: the same on 1, 2 and 4 threads, and every invariant")
+{
+  // The seed's example 1 on the cube (diagonal tensors, 9 blocks).
+  const Cube_mesh cube(40);
+  std::vector<Metric> input;
+  for(const auto& p : cube.points)
+    input.push_back(diagonal_metric(example_1_sizes(p)));
+  std::vector<std::pair<std::size_t, std::size_t> > cube_edges;
+  MG::Gradation_graph_traits<Cube_mesh>::for_each_edge(
+    cube, [&](std::size_t a, std::size_t b) { cube_edges.emplace_back(a, b); });
+  const auto np = MG::parameters::gradation_ratio(1.5);
+  const Tensor_run one = grade_tensors_in_parallel(cube, input, np, 1);
+  const Tensor_run two = grade_tensors_in_parallel(cube, input, np, 2);
+  const Tensor_run four = grade_tensors_in_parallel(cube, input, np, 4);
+  CHECK(count_differences(one.M, two.M) == 0 && count_differences(one.M, four.M) == 0);
+  CHECK(one.report.edge_visits == two.report.edge_visits && one.report.edge_visits == four.report.edge_visits);
+  CHECK(one.report.modified_vertices > input.size() / 2);
+  check_invariants(cube.points, cube_edges, input, two, 1.5);
+}
+
+TEST_CASE("parallel tensors on random ellipsoids and a random numbering")
+{
+  const Shuffled_delaunay d(20000, 21);
+  std::mt19937 rng(9);
+  std::vector<Metric> input;
+  for(std::size_t i = 0; i < d.points.size(); ++i)
+    input.push_back(tensor_helpers::metric_from<3>(tensor_helpers::random_rotation(rng),
+                                                   tensor_helpers::random_sizes(rng)));
+  const auto np = MG::parameters::vertex_point_map(graph_helpers::point_map(d.points, d.g)).gradation_ratio(2.0);
+  Tensor_run serial{input, {}};
+  serial.report = MG::grade_metric_field(d.g, graph_helpers::vector_map(serial.M, d.g), np);
+  Tensor_run one{input, {}}, two{input, {}};
+  one.report = on_threads(1, [&] {
+    return MG::grade_metric_field<CGAL::Parallel_tag>(d.g, graph_helpers::vector_map(one.M, d.g), np);
+  });
+  two.report = on_threads(2, [&] {
+    return MG::grade_metric_field<CGAL::Parallel_tag>(d.g, graph_helpers::vector_map(two.M, d.g), np);
+  });
+  CHECK(count_differences(one.M, two.M) == 0);
+  check_invariants(d.points, d.edges, input, two, 2.0);
+  // Not the serial fixed point: the order differs (this documents it; if it
+  // ever became equal, the doc's "may differ" would be worth revisiting).
+  CHECK(count_differences(serial.M, two.M) > 0);
+  CHECK(serial.report.modified_vertices > 0);
+}
+
+TEST_CASE("below one block, Parallel_tag and Parallel_if_available_tag give the serial result")
+{
+  const Cube_mesh cube(12); // 2197 vertices: one block
+  CHECK(MG::internal::Vertex_blocks(cube.points.size()).count() == 1);
+  std::vector<Metric> input;
+  for(const auto& p : cube.points)
+    input.push_back(diagonal_metric(example_1_sizes(p)));
+  const auto np = MG::parameters::gradation_ratio(1.5);
+  Tensor_run serial{input, {}};
+  serial.report = MG::grade_metric_field(
+    cube, boost::make_iterator_property_map(serial.M.begin(), boost::typed_identity_property_map<std::size_t>()), np);
+  const Tensor_run parallel = grade_tensors_in_parallel(cube, input, np, 2);
+  CHECK(count_differences(serial.M, parallel.M) == 0);
+  CHECK(serial.report.edge_visits == parallel.report.edge_visits);
+  std::vector<Metric> available = input;
+  MG::grade_metric_field<CGAL::Parallel_if_available_tag>(
+    cube, boost::make_iterator_property_map(available.begin(), boost::typed_identity_property_map<std::size_t>()), np);
+  CHECK(count_differences(serial.M, available) == 0);
+
+  // Empty and single-vertex graphs.
+  graph_helpers::Graph empty, single(1);
+  std::vector<Metric> none, one(1, Metric::Identity());
+  std::vector<graph_helpers::Point_3> no_points, one_point(1, graph_helpers::Point_3(0, 0, 0));
+  CHECK(MG::grade_metric_field<CGAL::Parallel_tag>(empty, graph_helpers::vector_map(none, empty),
+                                                   MG::parameters::vertex_point_map(
+                                                     graph_helpers::point_map(no_points, empty)))
+          .converged);
+  CHECK(MG::grade_metric_field<CGAL::Parallel_tag>(single, graph_helpers::vector_map(one, single),
+                                                   MG::parameters::vertex_point_map(
+                                                     graph_helpers::point_map(one_point, single)))
+          .modified_vertices == 0);
+}
+
+TEST_CASE("the visit cap stops a parallel run, the same way on any number of threads")
+{
+  const Cube_mesh cube(40);
+  std::vector<Metric> input;
+  for(const auto& p : cube.points)
+    input.push_back(diagonal_metric(example_1_sizes(p)));
+  const auto np = MG::parameters::gradation_ratio(1.5).maximum_edge_visits(100000);
+  const Tensor_run one = grade_tensors_in_parallel(cube, input, np, 1);
+  const Tensor_run two = grade_tensors_in_parallel(cube, input, np, 2);
+  CHECK(!one.report.converged && !two.report.converged);
+  CHECK(one.report.edge_visits >= 100000);
+  CHECK(one.report.edge_visits == two.report.edge_visits);
+  CHECK(count_differences(one.M, two.M) == 0);
+}
+
+TEST_MAIN()
