@@ -12,7 +12,8 @@ The package provides models for every graph with Boost graph traits (primary
 template: `Surface_mesh`, `Polyhedron_3`, the `Triangulation_2` family,
 `Linear_cell_complex_for_combinatorial_map`, `boost::adjacency_list`, ...), for
 CGAL's 3D triangulations and for `Mesh_complex_3_in_triangulation_3` (header
-`<CGAL/Mesh_gradation/Triangulation_3_graph_traits.h>`). For a mesh type of
+`<CGAL/Mesh_gradation/Triangulation_3_graph_traits.h>`), and for
+`CGAL::Mesh_gradation::IO::Medit_mesh`. For a mesh type of
 your own, write one specialization, as in `examples/user_mesh_type.cpp`:
 
 \code
@@ -43,6 +44,7 @@ the element if the descriptor is a handle (`&*v`); else a hash map
 \cgalHasModel `CGAL::Mesh_gradation::Gradation_graph_traits<Graph>` for a graph with Boost graph traits
 \cgalHasModel `CGAL::Mesh_gradation::Gradation_graph_traits<Triangulation_3>` and its derived classes
 \cgalHasModel `CGAL::Mesh_gradation::Gradation_graph_traits<Mesh_complex_3_in_triangulation_3>`
+\cgalHasModel `CGAL::Mesh_gradation::Gradation_graph_traits<IO::Medit_mesh>`
 */
 class GradationGraphTraits
 {

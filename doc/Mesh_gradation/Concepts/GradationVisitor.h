@@ -31,6 +31,8 @@ per-vertex ratio), no other hook is called. Then:
   `on_progress()` once, with the number of edge examinations and 0;
   `on_finished()`.
 
+All hooks are called from the calling thread, also by a parallel run.
+
 \cgalHasModel `CGAL::Mesh_gradation::Gradation_visitor_base`
 */
 class GradationVisitor
@@ -47,8 +49,10 @@ public:
   /// `number_of_edges` edge visits (one "sweep"), and once when the traversal
   /// ends (whether it converged or reached the visit cap), with the number of
   /// edge visits so far and the number of edges waiting in the queue; not
-  /// called on a graph without edges. `grade_size_field()`: called once, after
-  /// the result is written, with the number of edge examinations and 0.
+  /// called on a graph without edges. With a parallel concurrency tag it is
+  /// called instead after each phase of the parallel traversal, with 0 queued
+  /// edges (user manual, section \ref MGParallel). `grade_size_field()`: called
+  /// once, after the result is written, with the number of edge examinations and 0.
   void on_progress(std::size_t edge_visits, std::size_t queued_edges);
 
   /// Called once for each vertex whose value changed, right after the new value

@@ -90,7 +90,11 @@ public:
   /// \name Creation
   /// A model is `DefaultConstructible` and `CopyConstructible`.
   /// @{
+
+  /// The default constructor; `grade_metric_field()` default-constructs the kernel
+  /// when the named parameter `metric_kernel` is not given.
   MetricKernel();
+
   /// @}
 
   /// \name Spectral form
@@ -165,7 +169,7 @@ public:
                         std::array<int, dimension>* permutation = nullptr) const;
 
   /*!
-  <i>3D only.</i> Gives a spheroid of unit axis `axis` the frame fixed by
+  <i>3D only:</i> gives a spheroid of unit axis `axis` the frame fixed by
   another tensor's orthonormal `directions` (figure 9 of the seed paper): the
   axis is paired with the closest of the three directions (largest
   \f$ |\cos| \f$; on a tie, the first), the two others are projected onto the
@@ -179,7 +183,7 @@ public:
                                 int* axis_column = nullptr) const;
 
   /*!
-  <i>3D only.</i> Two spheroids of unit axes `a` and `b` whose axes are 45
+  <i>3D only:</i> two spheroids of unit axes `a` and `b` whose axes are 45
   degrees or more apart complete each other: each one's plane gets the
   projection of the other's axis and the cross product. Returns the two
   frames, paired column by column: \f$ (a, \pi_a(b), a \times \pi_a(b)) \f$ for
@@ -269,8 +273,11 @@ public:
 
   /// Returns an empty string if `M` is a valid metric: every entry finite,
   /// symmetric within `symmetry_tolerance` relative to its Frobenius norm
-  /// (\f$ \|M - M^T\| \le tol \, \|M\| \f$), positive definite, with finite
-  /// sizes. Otherwise returns the reason, phrased to follow "the metric of
+  /// (\f$ \|M - M^T\| \le tol \, \|M\| \f$), positive definite, with eigenvalues
+  /// in the range the model's algebra can multiply without overflow or denormals
+  /// (the Eigen model: between the square roots of the smallest normal and of the
+  /// largest `FT`, i.e. sizes between about \f$ 10^{-77} \f$ and \f$ 10^{77} \f$ for
+  /// `double`). Otherwise returns the reason, phrased to follow "the metric of
   /// vertex ... " in an error message (e.g. `"is not symmetric"`).
   /// `grade_metric_field()` calls it with the default tolerance.
   std::string check(const Metric& M, FT symmetry_tolerance = FT(1e-10)) const;

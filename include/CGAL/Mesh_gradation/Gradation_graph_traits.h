@@ -45,18 +45,33 @@ auto bgl_vertex_point_map(const Graph& g)
 }
 } // namespace internal
 
-/// \ingroup PkgMeshGradationRef
-/// Model of `GradationGraphTraits` for every graph with Boost graph traits.
-/// The second parameter lets specializations be selected by a condition.
+/// \ingroup PkgMeshGradationMeshAccess
+/// How gradation reads a mesh: its vertices, its edges and its points. The
+/// primary template is the model of `GradationGraphTraits` for every graph with
+/// Boost graph traits (`Surface_mesh`, `Polyhedron_3`, the `Triangulation_2`
+/// family with CGAL's `graph_traits_*_2.h` headers, `Linear_cell_complex`,
+/// `boost::adjacency_list` given a `vertex_point_map`, ...): it uses
+/// `vertices(g)`, `edges(g)`, `source()`, `target()` and `get(CGAL::vertex_point, g)`.
+/// The package specializes it for CGAL's 3D triangulations
+/// (`<CGAL/Mesh_gradation/Triangulation_3_graph_traits.h>`) and for
+/// `IO::Medit_mesh`; specialize it for a mesh type of your own
+/// (\ref Mesh_gradation/user_mesh_type.cpp).
+///
+/// \tparam Graph the mesh type.
+/// \tparam Enable `void`; lets a specialization be selected by a condition
+///         (`std::enable_if_t<...>`), as those of the 3D triangulations are.
+///
+/// \cgalModels `GradationGraphTraits`
 template <class Graph, class Enable = void>
 struct Gradation_graph_traits
 {
+  /// `boost::graph_traits<Graph>::vertex_descriptor`.
   typedef typename boost::graph_traits<Graph>::vertex_descriptor vertex_descriptor;
 
-  /// The vertices, in the order that numbers them.
+  /// The vertices, in the order that numbers them: `vertices(g)`.
   static auto vertices(const Graph& g) { return internal::bgl_vertices(g); }
 
-  /// Calls `f(u, v)` once per edge.
+  /// Calls `f(source(e, g), target(e, g))` once per edge `e` of `edges(g)`.
   template <class EdgeFunction>
   static void for_each_edge(const Graph& g, EdgeFunction&& f)
   {

@@ -9,6 +9,7 @@
 namespace CGAL {
 namespace Mesh_gradation {
 
+/// \ingroup PkgMeshGradationReports
 /// What a gradation run did. Returned by `grade_size_field()` and `grade_metric_field()`.
 struct Gradation_report
 {
@@ -28,8 +29,9 @@ struct Gradation_report
   std::size_t edge_visits = 0;
   /// Number of vertices whose value was changed.
   std::size_t modified_vertices = 0;
-  /// Number of vertices and of distinct non-loop edges of the graph.
+  /// Number of vertices of the graph.
   std::size_t number_of_vertices = 0;
+  /// Number of distinct non-loop edges of the graph.
   std::size_t number_of_edges = 0;
 };
 

@@ -34,6 +34,7 @@
 namespace CGAL {
 namespace Mesh_gradation {
 
+/// \ingroup PkgMeshGradationFields
 /// How a graded metric field interpolates inside a cell of its background.
 enum class Metric_interpolation
 {
@@ -42,7 +43,7 @@ enum class Metric_interpolation
 };
 
 /*!
-\ingroup PkgMeshGradationRef
+\ingroup PkgMeshGradationFields
 
 A metric field graded on a background Delaunay triangulation. Built from
 (point, metric) samples (metrics: the kernel's `Metric`, e.g. `Eigen::Matrix3d`),
@@ -57,25 +58,45 @@ ratio, ...), and answered at any point:
 `size_at(p)` and the Mesh_3 call operator give the smallest size of
 `metric_at(p)`, `1 / sqrt(lambda_max)`: Mesh_3 meshes isotropically. Queries are
 safe from several threads (per-thread location hint, no shared mutable state).
+
+\tparam GeomTraits a model of `DelaunayTriangulationTraits_3`, e.g. `CGAL::Epick`.
+\tparam MetricKernel a model of `MetricKernel` of dimension 3 (default
+        `Eigen_metric_kernel<double, 3>`); it also grades the samples.
 */
 template <class GeomTraits, class MetricKernel = Eigen_metric_kernel<double, 3> >
 class Graded_metric_field_3
 {
 public:
+  /// The geometric traits.
   typedef GeomTraits Geom_traits;
+  /// The number type of the answers.
   typedef typename GeomTraits::FT FT;
+  /// The point type of the queries.
   typedef typename GeomTraits::Point_3 Point_3;
+  /// The metric type, `MetricKernel::Metric`.
   typedef typename MetricKernel::Metric Metric;
 
+  /// The vertex base of the background: its `info()` is a `std::size_t`.
   typedef CGAL::Triangulation_vertex_base_with_info_3<std::size_t, GeomTraits> Vertex_base;
+  /// The triangulation data structure of the background.
   typedef CGAL::Triangulation_data_structure_3<Vertex_base, CGAL::Delaunay_triangulation_cell_base_3<GeomTraits> >
     Tds;
   /// The background: vertex `info()` is the index of its metric in `metrics()`.
   typedef CGAL::Delaunay_triangulation_3<GeomTraits, Tds> Background;
 
+  /// Builds the background from (point, metric) pairs and grades its metrics with
+  /// `grade_metric_field()`, the named parameters `np` and the kernel `kernel`.
+  /// A point given twice keeps the intersection of its metrics.
+  /// \tparam PointMetricRange a range of pairs whose `first` is a `Point_3` (or converts
+  ///         to one) and whose `second` is a `Metric`.
+  /// \tparam NamedParameters a sequence of named parameters of `grade_metric_field()`
+  ///         (its `metric_kernel` is `kernel`).
+  /// \param samples the points and their metrics.
+  /// \param np the named parameters of the gradation (law, ratio, ...).
+  /// \param interpolation how queries interpolate inside a cell.
+  /// \param kernel the tensor algebra.
   /// \throws Invalid_input_error if `samples` is empty or holds a non-finite
   ///         point, or as `grade_metric_field()` (a metric that is not symmetric positive definite).
-  /// A point given twice keeps the intersection of its metrics.
   template <class PointMetricRange, class NamedParameters = parameters::Default_named_parameters>
   explicit Graded_metric_field_3(const PointMetricRange& samples,
                                  const NamedParameters& np = parameters::default_values(),
@@ -162,15 +183,18 @@ public:
   }
 
   /// The size at `p`, as Mesh_3 asks for it (`dim` and `index` are not used).
+  /// \tparam Index the index type of Mesh_3's domain.
   template <class Index>
   FT operator()(const Point_3& p, int, const Index&) const
   {
     return size_at(p);
   }
 
+  /// The background triangulation.
   const Background& background() const { return *background_; }
   /// The graded metric of each background vertex, by `info()`.
   const std::vector<Metric>& metrics() const { return metrics_; }
+  /// What the gradation of the background did.
   const Gradation_report& report() const { return report_; }
 
 private:

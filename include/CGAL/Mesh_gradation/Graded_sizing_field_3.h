@@ -39,7 +39,7 @@ namespace CGAL {
 namespace Mesh_gradation {
 
 /*!
-\ingroup PkgMeshGradationRef
+\ingroup PkgMeshGradationFields
 
 A sizing field for `Mesh_criteria_3` whose sizes are graded: the values of a
 (possibly steep) size function at the vertices of a background Delaunay
@@ -61,16 +61,23 @@ same thread on the same field (a `thread_local` hint): under `CGAL::Parallel_tag
 threads share nothing mutable. Copies share the background (immutable).
 
 \tparam GeomTraits a model of `DelaunayTriangulationTraits_3`, e.g. `CGAL::Epick`.
+
+\sa \ref Mesh_gradation/mesh_3_graded_sizing.cpp
 */
 template <class GeomTraits>
 class Graded_sizing_field_3
 {
 public:
+  /// The geometric traits.
   typedef GeomTraits Geom_traits;
+  /// The number type of the answers.
   typedef typename GeomTraits::FT FT;
+  /// The point type of the queries.
   typedef typename GeomTraits::Point_3 Point_3;
 
+  /// The vertex base of the background: its `info()` is a `double`.
   typedef CGAL::Triangulation_vertex_base_with_info_3<double, GeomTraits> Vertex_base;
+  /// The triangulation data structure of the background.
   typedef CGAL::Triangulation_data_structure_3<Vertex_base, CGAL::Delaunay_triangulation_cell_base_3<GeomTraits> >
     Tds;
   /// The background: vertex `info()` is the graded size.
@@ -79,6 +86,11 @@ public:
   /// Builds the background from (point, size) pairs and grades it with `np`
   /// (the named parameters of `grade_size_field()`, e.g. `gradation_ratio`).
   /// A point given twice keeps the smaller of its sizes.
+  /// \tparam PointSizeRange a range of pairs whose `first` is a `Point_3` (or converts
+  ///         to one) and whose `second` is a number, e.g. `std::vector<std::pair<Point_3, double> >`.
+  /// \tparam NamedParameters a sequence of named parameters of `grade_size_field()`.
+  /// \param samples the points and their sizes.
+  /// \param np the named parameters of the gradation.
   /// \throws Invalid_input_error if `samples` is empty, holds a non-finite
   ///         point, or as `grade_size_field()` (a size that is not finite and > 0).
   template <class PointSizeRange, class NamedParameters = parameters::Default_named_parameters>
@@ -116,6 +128,7 @@ public:
   }
 
   /// The size at `p`, as Mesh_3 asks for it (`dim` and `index` are not used).
+  /// \tparam Index the index type of Mesh_3's domain.
   template <class Index>
   FT operator()(const Point_3& p, int, const Index&) const
   {
@@ -142,6 +155,7 @@ public:
     return FT(h);
   }
 
+  /// The background triangulation, whose vertices carry the graded sizes.
   const Background& background() const { return *background_; }
   /// What the gradation of the background did.
   const Gradation_report& report() const { return report_; }
@@ -153,7 +167,10 @@ private:
   Gradation_report report_;
 };
 
+/// \ingroup PkgMeshGradationFields
 /// Options of the adaptive sample of a bounding box (`make_graded_sizing_field_3()`).
+/// Valid values: `cells_per_side >= 1`, `0 <= maximum_depth <= 10`,
+/// `relative_variation > 0`, `cell_to_size_ratio >= 0`.
 struct Adaptive_sampling
 {
   /// Cells per side of the initial grid. A feature of the size function that
@@ -171,10 +188,20 @@ struct Adaptive_sampling
 };
 
 /*!
-\ingroup PkgMeshGradationRef
+\ingroup PkgMeshGradationFields
 A graded sizing field sampled at the vertices of a first (coarse) Mesh_3 run:
 `size_function(p)` at every finite vertex of `c3t3.triangulation()`, graded
 with `np`. The background resolves the function only as well as that mesh does.
+
+\tparam C3T3 a `Mesh_complex_3_in_triangulation_3` (any type with a nested
+        `Triangulation` and a `triangulation()` member).
+\tparam SizeFunction a callable taking a bare point of the triangulation and
+        returning a number (finite and > 0).
+\tparam NamedParameters a sequence of named parameters of `grade_size_field()`.
+\param c3t3 the complex whose vertices are the samples.
+\param size_function the (steep) size function to grade.
+\param np the named parameters of the gradation.
+\throws Invalid_input_error as the constructor of `Graded_sizing_field_3`.
 */
 template <class C3T3, class SizeFunction, class NamedParameters = parameters::Default_named_parameters>
 auto make_graded_sizing_field_3(const C3T3& c3t3, const SizeFunction& size_function,
@@ -195,14 +222,30 @@ auto make_graded_sizing_field_3(const C3T3& c3t3, const SizeFunction& size_funct
 }
 
 /*!
-\ingroup PkgMeshGradationRef
+\ingroup PkgMeshGradationFields
 A graded sizing field sampled adaptively in `box`: a grid of
 `sampling.cells_per_side` cells per side, each cell split in 8 (octree) where
 `size_function` varies by more than `sampling.relative_variation` over the cell
 and the cell is larger than `sampling.cell_to_size_ratio` times the smallest
 size sampled in it, down to `sampling.maximum_depth` splits; the corners of all cells are sampled,
-Delaunay triangulated and graded with `np`. `GeomTraits` is the kernel of the
-points `size_function` takes.
+Delaunay triangulated and graded with `np`. The samples are moved off the
+lattice by at most 1 % of the finest spacing (an exact lattice makes every Delaunay
+predicate degenerate) and the function is evaluated where they are. A feature of
+the function smaller than the spacing of the initial samples can be missed (user
+manual, section \ref MGMesh3).
+
+\tparam GeomTraits the kernel of the points `size_function` takes, e.g. `CGAL::Epick`
+        (not deduced: `make_graded_sizing_field_3<K>(box, f)`).
+\tparam SizeFunction a callable taking a `GeomTraits::Point_3` and returning a number
+        (finite and > 0).
+\tparam NamedParameters a sequence of named parameters of `grade_size_field()`.
+\param box the box to sample.
+\param size_function the (steep) size function to grade.
+\param np the named parameters of the gradation.
+\param sampling the options of the sample.
+\throws Invalid_input_error if `box` is empty or flat, if `sampling` is out of range
+        (`cells_per_side >= 1`, `0 <= maximum_depth <= 10`, `relative_variation > 0`,
+        `cell_to_size_ratio >= 0`), or as the constructor of `Graded_sizing_field_3`.
 */
 template <class GeomTraits, class SizeFunction, class NamedParameters = parameters::Default_named_parameters>
 Graded_sizing_field_3<GeomTraits> make_graded_sizing_field_3(const CGAL::Bbox_3& box, const SizeFunction& size_function,

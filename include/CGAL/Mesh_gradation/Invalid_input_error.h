@@ -13,7 +13,8 @@
 namespace CGAL {
 namespace Mesh_gradation {
 
-/// The one exception type of the package for bad input.
+/// \ingroup PkgMeshGradationReports
+/// The one exception type of the package for bad input (user manual, section \ref MGErrors).
 ///
 /// It names what is wrong: a named parameter (`parameter()`, e.g.
 /// `"gradation_ratio"`), and where a vertex is at fault its number
@@ -23,8 +24,11 @@ namespace Mesh_gradation {
 class Invalid_input_error : public std::invalid_argument
 {
 public:
+  /// The value of `vertex_index()` when no single vertex is at fault.
   static constexpr std::size_t no_vertex = (std::numeric_limits<std::size_t>::max)();
 
+  /// An error with the sentence `message` (returned by `what()`), the name of the
+  /// faulty input `parameter`, and, where one vertex is at fault, its number and position.
   Invalid_input_error(const std::string& message, std::string parameter,
                       std::size_t vertex_index = no_vertex,
                       std::vector<double> position = {})

@@ -20,27 +20,46 @@
 namespace CGAL {
 namespace Mesh_gradation {
 
-/// \ingroup PkgMeshGradationRef
-/// Isotropic gradation of metrics: the result is isotropic where a size was reduced.
+/// \ingroup PkgMeshGradationLaws
+/// Isotropic gradation of metrics (the H-shock of Borouchaki, Hecht and Frey, 1998):
+/// each metric counts by its smallest size \f$ h \f$, and
+/// \f$ h_p \leftarrow \min(h_p, h_q + L\ln\gamma_0) \f$ (and symmetrically); a vertex
+/// whose size is reduced gets the isotropic metric of its new size.
+/// Through `grade_metric_field()` it reaches the fixed point that `grade_size_field()`
+/// computes exactly (user manual, section \ref MGDeviations).
+///
+/// \tparam MetricKernel a model of `MetricKernel`.
+///
+/// \cgalModels `EdgeGradationLaw`
 template <class MetricKernel>
 class Isotropic_gradation_law
 {
 public:
+  /// The metric kernel.
   typedef MetricKernel Metric_kernel;
+  /// `MetricKernel::FT`.
   typedef typename MetricKernel::FT FT;
+  /// `MetricKernel::Vector`.
   typedef typename MetricKernel::Vector Vector;
+  /// `MetricKernel::Metric`.
   typedef typename MetricKernel::Metric Metric;
   /// The smallest size of the metric.
   typedef FT Vertex_cache;
+  /// `MetricKernel::dimension`.
   static constexpr int dimension = MetricKernel::dimension;
 
+  /// The law on the kernel `kernel`.
   explicit Isotropic_gradation_law(const MetricKernel& kernel = MetricKernel()) : k_(kernel) {}
 
+  /// The smallest size of `M`.
   Vertex_cache make_cache(const Metric& M, const Gradation_settings&) const
   {
     return k_.decompose(M).sizes[dimension - 1];
   }
 
+  /// Processes the edge `pq` as `EdgeGradationLaw::operator()()` describes: writes
+  /// the new metric of each end it changes to `new_p` / `new_q` and returns the bits
+  /// of `Edge_change` of those ends.
   template <class EdgeView, class VertexView>
   unsigned operator()(const EdgeView& edge, const VertexView& p, const VertexView& q, Metric& new_p,
                       Metric& new_q, const Gradation_settings& settings) const

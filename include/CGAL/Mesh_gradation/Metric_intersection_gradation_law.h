@@ -28,20 +28,40 @@
 namespace CGAL {
 namespace Mesh_gradation {
 
-/// \ingroup PkgMeshGradationRef
-/// Span-and-intersect gradation with physical weight `t` in [0, 1] (see the file comment).
+/// \ingroup PkgMeshGradationLaws
+/// The span-and-intersect laws of Alauzet (2010), used by MMG, Omega_h, refine, BAMG
+/// and tucanos, with a physical weight \f$ t \in [0, 1] \f$. On an edge \f$ pq \f$
+/// the metric of \f$ p \f$ is <i>spanned</i> to \f$ q \f$, each principal size
+/// \f$ h_i \f$ growing to \f$ h_i g_i \f$ in the same directions, with
+/// \f$ g_i = (1 + L\beta/h_i)^t (1 + \ell\beta)^{1-t} \f$ (\f$ \ell \f$ the length of
+/// \f$ pq \f$ in \f$ M_p \f$, \f$ \beta = \ln\gamma_0 \f$), and \f$ q \f$ is corrected by
+/// intersection, \f$ M_q \leftarrow M_q \cap M_p(q) \f$; and symmetrically, both spans
+/// computed from the values before the edge is processed. These laws bound the variation
+/// along every direction but lose anisotropy where neighbouring frames turn (user manual,
+/// section \ref MGOtherLaws). `Physical_space_gradation_law` (\f$ t = 1 \f$),
+/// `Metric_space_gradation_law` (\f$ t = 0 \f$) and `Mixed_space_gradation_law` fix \f$ t \f$.
+///
+/// \tparam MetricKernel a model of `MetricKernel`.
+///
+/// \cgalModels `EdgeGradationLaw`
 template <class MetricKernel>
 class Metric_intersection_gradation_law
 {
 public:
+  /// The metric kernel.
   typedef MetricKernel Metric_kernel;
+  /// `MetricKernel::FT`.
   typedef typename MetricKernel::FT FT;
+  /// `MetricKernel::Vector`.
   typedef typename MetricKernel::Vector Vector;
+  /// `MetricKernel::Metric`.
   typedef typename MetricKernel::Metric Metric;
   /// The spectral form (unclassified: these laws have no shape cases).
   typedef typename MetricKernel::Spectral_form Vertex_cache;
+  /// `MetricKernel::dimension`.
   static constexpr int dimension = MetricKernel::dimension;
 
+  /// The law of physical weight `t` on the kernel `kernel`.
   /// \throws std::invalid_argument if `t` is not in [0, 1].
   explicit Metric_intersection_gradation_law(FT t, const MetricKernel& kernel = MetricKernel())
     : t_(t), k_(kernel)
@@ -51,9 +71,12 @@ public:
                                   std::to_string(double(t)) + "; it must lie in [0, 1]");
   }
 
+  /// The physical weight \f$ t \f$.
   FT physical_weight() const { return t_; }
+  /// The kernel.
   const MetricKernel& metric_kernel() const { return k_; }
 
+  /// The spectral form of `M` (`MetricKernel::decompose()`).
   Vertex_cache make_cache(const Metric& M, const Gradation_settings&) const { return k_.decompose(M); }
 
   /// The metric of `s` spanned along the edge vector `e` (of length L) with beta = ln(gamma0).
@@ -78,6 +101,9 @@ public:
     return spanned;
   }
 
+  /// Processes the edge `pq` as `EdgeGradationLaw::operator()()` describes: writes
+  /// the new metric of each end it changes to `new_p` / `new_q` and returns the bits
+  /// of `Edge_change` of those ends.
   template <class EdgeView, class VertexView>
   unsigned operator()(const EdgeView& edge, const VertexView& p, const VertexView& q, Metric& new_p,
                       Metric& new_q, const Gradation_settings& settings) const
@@ -106,35 +132,47 @@ private:
   MetricKernel k_;
 };
 
-/// \ingroup PkgMeshGradationRef
-/// Physical-space law (t = 1, MMG's): every principal size grows by L ln(gamma0) along an edge.
+/// \ingroup PkgMeshGradationLaws
+/// The physical-space law (\f$ t = 1 \f$, MMG's): every principal size grows by
+/// \f$ L\ln\gamma_0 \f$ along an edge. On axis-aligned fields it equals one scalar
+/// gradation per axis.
+/// \tparam MetricKernel a model of `MetricKernel`.
+/// \cgalModels `EdgeGradationLaw`
 template <class MetricKernel>
 class Physical_space_gradation_law : public Metric_intersection_gradation_law<MetricKernel>
 {
 public:
+  /// The law on the kernel `kernel`.
   explicit Physical_space_gradation_law(const MetricKernel& kernel = MetricKernel())
     : Metric_intersection_gradation_law<MetricKernel>(1, kernel)
   {}
 };
 
-/// \ingroup PkgMeshGradationRef
-/// Metric-space law (t = 0; BAMG, Omega_h, refine): a uniform scaling by
-/// 1 + ell ln(gamma0), with ell the edge length in the metric; keeps the aspect ratio.
+/// \ingroup PkgMeshGradationLaws
+/// The metric-space law (\f$ t = 0 \f$; BAMG, Omega_h, refine): a uniform scaling by
+/// \f$ 1 + \ell\ln\gamma_0 \f$, with \f$ \ell \f$ the edge length in the metric; keeps the aspect ratio.
+/// \tparam MetricKernel a model of `MetricKernel`.
+/// \cgalModels `EdgeGradationLaw`
 template <class MetricKernel>
 class Metric_space_gradation_law : public Metric_intersection_gradation_law<MetricKernel>
 {
 public:
+  /// The law on the kernel `kernel`.
   explicit Metric_space_gradation_law(const MetricKernel& kernel = MetricKernel())
     : Metric_intersection_gradation_law<MetricKernel>(0, kernel)
   {}
 };
 
-/// \ingroup PkgMeshGradationRef
-/// Mixed law (refine, tucanos): physical weight `t`, 1/8 by default.
+/// \ingroup PkgMeshGradationLaws
+/// The mixed law (refine, tucanos): physical weight \f$ t \f$, 1/8 by default.
+/// \tparam MetricKernel a model of `MetricKernel`.
+/// \cgalModels `EdgeGradationLaw`
 template <class MetricKernel>
 class Mixed_space_gradation_law : public Metric_intersection_gradation_law<MetricKernel>
 {
 public:
+  /// The law of physical weight `t` on the kernel `kernel`.
+  /// \throws std::invalid_argument if `t` is not in [0, 1].
   explicit Mixed_space_gradation_law(typename MetricKernel::FT t = typename MetricKernel::FT(0.125),
                                      const MetricKernel& kernel = MetricKernel())
     : Metric_intersection_gradation_law<MetricKernel>(t, kernel)

@@ -97,31 +97,56 @@ struct Triangulation_3_graph_traits_base
 
 } // namespace internal
 
-/// Model of `GradationGraphTraits` for CGAL's 3D triangulations.
+/// \ingroup PkgMeshGradationMeshAccess
+/// Model of `GradationGraphTraits` for CGAL's 3D triangulations: `Triangulation_3`,
+/// `Delaunay_triangulation_3`, `Regular_triangulation_3` and any class derived from
+/// `Triangulation_3` (a type with `Cell_handle`, `Vertex_handle`, `finite_edges()`,
+/// `finite_vertex_handles()` and `infinite_vertex()`). Only finite vertices and finite edges
+/// take part; the vertex descriptor is `Vertex_handle`; the default point map reads
+/// `v->point()`, and a `Weighted_point_3` contributes its bare point.
+/// Its members are those of the concept.
+///
+/// \tparam Triangulation the triangulation type.
+///
+/// \cgalModels `GradationGraphTraits`
 template <class Triangulation>
 struct Gradation_graph_traits<Triangulation,
                               std::enable_if_t<internal::Is_triangulation_3<Triangulation>::value> >
   : internal::Triangulation_3_graph_traits_base<Triangulation>
 {};
 
+/// \ingroup PkgMeshGradationMeshAccess
 /// Model of `GradationGraphTraits` for a complex holding a 3D triangulation,
-/// such as `Mesh_complex_3_in_triangulation_3`: it grades the triangulation.
+/// such as `Mesh_complex_3_in_triangulation_3` (a type whose `triangulation()`
+/// returns one): it grades the finite vertices and edges of `c.triangulation()`,
+/// as the model for 3D triangulations does.
+///
+/// \tparam Complex the complex type.
+///
+/// \cgalModels `GradationGraphTraits`
 template <class Complex>
 struct Gradation_graph_traits<Complex,
                               std::enable_if_t<internal::Is_complex_of_triangulation_3<Complex>::value> >
 {
+  /// The type of `c.triangulation()`.
   typedef std::decay_t<decltype(std::declval<const Complex&>().triangulation())> Triangulation;
+  /// \cond SKIP_IN_MANUAL
   typedef internal::Triangulation_3_graph_traits_base<Triangulation> Base;
+  /// \endcond
+  /// `Triangulation::Vertex_handle`.
   typedef typename Base::vertex_descriptor vertex_descriptor;
 
+  /// The finite vertices of `c.triangulation()`.
   static auto vertices(const Complex& c) { return Base::vertices(c.triangulation()); }
 
+  /// Calls `f(u, v)` once per finite edge of `c.triangulation()`.
   template <class EdgeFunction>
   static void for_each_edge(const Complex& c, EdgeFunction&& f)
   {
     Base::for_each_edge(c.triangulation(), f);
   }
 
+  /// A readable property map from `vertex_descriptor` to `v->point()`.
   static auto vertex_point_map(const Complex& c) { return Base::vertex_point_map(c.triangulation()); }
 };
 

@@ -45,8 +45,25 @@ CGAL_MESH_GRADATION_PARAMETER_LIST(CGAL_MESH_GRADATION_DECLARE_TAG)
 #undef CGAL_MESH_GRADATION_DECLARE_TAG
 } // namespace internal_np
 
+/// \ingroup PkgMeshGradationNamedParameters
 /// The package's named-parameter chain: a `CGAL::Named_function_parameters`
 /// whose members return this class, so that every parameter chains.
+///
+/// For each of the package's parameters (`gradation_ratio`, `vertex_gradation_ratio_map`,
+/// `vertex_is_frozen_map`, `metric_kernel`, `gradation_law`, `isotropy_tolerance`,
+/// `never_coarser`, `maximum_edge_visits`, `changed_vertices`,
+/// `frozen_vertex_gradation_ratio`, `validate_input`) and for each of CGAL's (the list
+/// of `<CGAL/STL_Extension/internal/parameters_interface.h>`: `vertex_point_map`,
+/// `vertex_index_map`, `geom_traits`, `visitor`, ...), the class has a member function
+/// of that name that returns the chain with the parameter appended, as
+/// `parameters::gradation_ratio(1.3).vertex_point_map(vpm).never_coarser(false)`.
+/// The chain is-a `CGAL::Named_function_parameters`: CGAL's `get_parameter()` and
+/// `choose_parameter()` read it unchanged, and `parameters::to_cgal()` gives it back as
+/// CGAL's own class (user manual, section \ref MGParameters).
+///
+/// \tparam T the type of the value of the last parameter.
+/// \tparam Tag the tag of the last parameter.
+/// \tparam Base the rest of the chain.
 template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
 struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
 {
@@ -98,6 +115,7 @@ using CGAL::parameters::is_default_parameter;
 typedef CGAL::Mesh_gradation::Named_function_parameters<bool, CGAL::internal_np::all_default_t>
   Default_named_parameters;
 
+/// \ingroup PkgMeshGradationNamedParameters
 /// The empty chain: every parameter takes its default value.
 inline Default_named_parameters default_values() { return Default_named_parameters(); }
 
@@ -145,8 +163,9 @@ CGAL_MESH_GRADATION_PARAMETER_LIST(CGAL_MESH_GRADATION_FREE)
 CGAL_MESH_GRADATION_PARAMETER_LIST(CGAL_MESH_GRADATION_APPEND)
 #undef CGAL_MESH_GRADATION_APPEND
 
+/// \ingroup PkgMeshGradationNamedParameters
 /// The same chain as CGAL's own class, for CGAL functions whose overloads
-/// do not accept a derived class.
+/// do not accept a derived class (e.g. `CGAL::Polygon_mesh_processing::area()`).
 template <typename T, typename Tag, typename Base>
 const CGAL::Named_function_parameters<T, Tag, Base>&
 to_cgal(const CGAL::Named_function_parameters<T, Tag, Base>& np)

@@ -60,23 +60,32 @@ namespace CGAL {
 namespace Mesh_gradation {
 namespace IO {
 
+/// \ingroup PkgMeshGradationIO
 /// What a SolAtVertices field holds per vertex (the Medit type codes).
-enum class Medit_sol_type { scalar = 1, tensor = 3 };
+enum class Medit_sol_type
+{
+  scalar = 1, ///< one size per vertex
+  tensor = 3  ///< one symmetric tensor per vertex
+};
 
+/// \ingroup PkgMeshGradationIO
 /// One SolAtVertices field: per vertex one value (scalar) or the d(d+1)/2
-/// components of a symmetric tensor in the file's order (see the top of this file).
+/// components of a symmetric tensor in the file's order, the columns of the upper
+/// triangle: m11 m12 m22 in 2D, m11 m12 m22 m13 m23 m33 in 3D.
+/// \sa `read_medit_sol()`, `write_medit_sol()`, `metrics_from_sol()`, `sol_from_metrics()`
 struct Medit_sol
 {
-  int dimension = 3;
-  int version = 2;
-  Medit_sol_type type = Medit_sol_type::scalar;
-  std::vector<double> values;
+  int dimension = 3;                            ///< 2 or 3
+  int version = 2;                              ///< MeshVersionFormatted, kept on writing
+  Medit_sol_type type = Medit_sol_type::scalar; ///< what each vertex holds
+  std::vector<double> values;                   ///< `components()` numbers per vertex, vertex after vertex
 
   /// Numbers per vertex: 1, 3 (2D tensor) or 6 (3D tensor).
   std::size_t components() const
   {
     return type == Medit_sol_type::scalar ? 1 : (dimension == 2 ? 3 : 6);
   }
+  /// `values.size() / components()`.
   std::size_t number_of_vertices() const { return values.size() / components(); }
 
   friend bool operator==(const Medit_sol& a, const Medit_sol& b)
@@ -398,8 +407,14 @@ void append_elements(std::string& out, const char* keyword, const std::vector<Me
 
 } // namespace internal
 
-/// Reads an ASCII Medit `.mesh` file into `mesh`.
-/// \throws Medit_parse_error (see the top of this file); `mesh` is then untouched.
+/// \ingroup PkgMeshGradationIO
+/// Reads an ASCII Medit `.mesh` file into `mesh`: MeshVersionFormatted (1 to 4),
+/// Dimension (2 or 3), Vertices, Edges, Triangles, Tetrahedra, End; the other sections of
+/// the format are skipped with their counts and kept verbatim in `Medit_mesh::other_sections`.
+/// `#` starts a comment. Binary `.meshb` files are refused.
+/// \throws Medit_parse_error for every fault of the file (missing or truncated file, a
+///         count that does not match its entries, an unknown keyword, a non-finite
+///         number, a wrong dimension, a vertex index out of range); `mesh` is then untouched.
 inline void read_medit_mesh(const std::string& file_name, Medit_mesh& mesh)
 {
   internal::Medit_tokenizer in(file_name);
@@ -555,22 +570,28 @@ inline void read_medit_sol(const std::string& file_name, const Medit_mesh* mesh,
 
 } // namespace internal
 
+/// \ingroup PkgMeshGradationIO
 /// Reads an ASCII Medit `.sol` file (one SolAtVertices field of type 1 or 3).
-/// Sizes must be > 0, tensors positive definite.
+/// Sizes must be > 0, tensors positive definite. Binary `.solb` files are refused.
 /// \throws Medit_parse_error; `sol` is then untouched.
 inline void read_medit_sol(const std::string& file_name, Medit_sol& sol)
 {
   internal::read_medit_sol(file_name, nullptr, sol);
 }
 
-/// The same, and checks that the field belongs to `mesh`: same dimension, one value per vertex.
+/// \ingroup PkgMeshGradationIO
+/// Reads an ASCII Medit `.sol` file as above, and checks that the field belongs to
+/// `mesh`: same dimension, one value per vertex.
+/// \throws Medit_parse_error; `sol` is then untouched.
 inline void read_medit_sol(const std::string& file_name, const Medit_mesh& mesh, Medit_sol& sol)
 {
   internal::read_medit_sol(file_name, &mesh, sol);
 }
 
+/// \ingroup PkgMeshGradationIO
 /// Writes `mesh` as an ASCII Medit `.mesh` file (numbers with 17 significant
-/// digits: reading it back gives the same doubles).
+/// digits: reading it back gives the same doubles). The file is written beside the
+/// target under a temporary name and renamed, so a failure never leaves a partial file.
 /// \throws std::invalid_argument for an inconsistent mesh, std::runtime_error if
 ///         the file cannot be written; an existing file is then unchanged.
 inline void write_medit_mesh(const std::string& file_name, const Medit_mesh& mesh)
@@ -612,7 +633,9 @@ inline void write_medit_mesh(const std::string& file_name, const Medit_mesh& mes
   internal::write_file_atomically(file_name, out);
 }
 
-/// Writes `sol` as an ASCII Medit `.sol` file (17 significant digits).
+/// \ingroup PkgMeshGradationIO
+/// Writes `sol` as an ASCII Medit `.sol` file (17 significant digits), as
+/// `write_medit_mesh()` writes a mesh.
 /// \throws as `write_medit_mesh()`.
 inline void write_medit_sol(const std::string& file_name, const Medit_sol& sol)
 {
@@ -640,7 +663,9 @@ inline void write_medit_sol(const std::string& file_name, const Medit_sol& sol)
 
 // ---------------------------------------------------------------- conversions
 
-/// The sizes of a scalar field. \throws std::invalid_argument for a tensor field.
+/// \ingroup PkgMeshGradationIO
+/// The sizes of a scalar field, one per vertex.
+/// \throws std::invalid_argument for a tensor field.
 inline std::vector<double> sizes_from_sol(const Medit_sol& sol)
 {
   if(sol.type != Medit_sol_type::scalar)
@@ -648,7 +673,9 @@ inline std::vector<double> sizes_from_sol(const Medit_sol& sol)
   return sol.values;
 }
 
+/// \ingroup PkgMeshGradationIO
 /// The tensors of a tensor field of dimension D (file order m11 m12 m22 [m13 m23 m33]).
+/// \tparam D 2 or 3.
 /// \throws std::invalid_argument for a scalar field or another dimension.
 template <int D>
 std::vector<Eigen::Matrix<double, D, D> > metrics_from_sol(const Medit_sol& sol)
@@ -668,7 +695,8 @@ std::vector<Eigen::Matrix<double, D, D> > metrics_from_sol(const Medit_sol& sol)
   return M;
 }
 
-/// A scalar field of the given dimension.
+/// \ingroup PkgMeshGradationIO
+/// A scalar field of the given dimension, one size per vertex.
 inline Medit_sol sol_from_sizes(const std::vector<double>& sizes, int dimension)
 {
   Medit_sol s;
@@ -678,8 +706,10 @@ inline Medit_sol sol_from_sizes(const std::vector<double>& sizes, int dimension)
   return s;
 }
 
+/// \ingroup PkgMeshGradationIO
 /// A tensor field; the upper triangle of each matrix is written
 /// (a matrix is assumed symmetric, as the gradation functions keep it).
+/// \tparam D 2 or 3.
 template <int D>
 Medit_sol sol_from_metrics(const std::vector<Eigen::Matrix<double, D, D> >& metrics)
 {

@@ -36,13 +36,15 @@ namespace CGAL {
 namespace Mesh_gradation {
 namespace IO {
 
+/// \ingroup PkgMeshGradationIO
 /// An element of a Medit mesh: its vertices (numbered from 0, unlike the file,
 /// which numbers them from 1) and its reference label.
+/// \tparam N the number of vertices: 2 (edge), 3 (triangle) or 4 (tetrahedron).
 template <std::size_t N>
 struct Medit_element
 {
-  std::array<std::size_t, N> vertices{};
-  long reference = 0;
+  std::array<std::size_t, N> vertices{}; ///< the vertex numbers, from 0
+  long reference = 0;                    ///< the reference label of the file
 
   friend bool operator==(const Medit_element& a, const Medit_element& b)
   {
@@ -50,12 +52,13 @@ struct Medit_element
   }
 };
 
+/// \ingroup PkgMeshGradationIO
 /// A section of a `.mesh` file that the package does not interpret
 /// (Corners, Ridges, RequiredVertices, Quadrilaterals, Hexahedra, ...): kept
 /// verbatim, token by token, so that writing the mesh back loses nothing.
 struct Medit_other_section
 {
-  std::string keyword;
+  std::string keyword;               ///< the section's keyword, e.g. `"Corners"`
   std::size_t count = 0;             ///< number of entries
   std::size_t tokens_per_entry = 0;  ///< numbers per entry
   std::vector<std::string> tokens;   ///< count * tokens_per_entry numbers, as written in the file
@@ -67,18 +70,23 @@ struct Medit_other_section
   }
 };
 
+/// \ingroup PkgMeshGradationIO
 /// A Medit mesh in memory. Vertex `i` of the file is `points[i - 1]`.
+/// `grade_size_field()` and `grade_metric_field()` take it directly (its
+/// `Gradation_graph_traits` specialization).
+/// \sa `read_medit_mesh()`, `write_medit_mesh()`
 struct Medit_mesh
 {
   int dimension = 3;                          ///< 2 or 3
   int version = 2;                            ///< MeshVersionFormatted: 1 (float) or 2 (double), kept on writing
   std::vector<std::array<double, 3> > points; ///< z = 0 in 2D
   std::vector<long> point_references;         ///< one per point
-  std::vector<Medit_element<2> > edges;
-  std::vector<Medit_element<3> > triangles;
-  std::vector<Medit_element<4> > tetrahedra;
+  std::vector<Medit_element<2> > edges;        ///< the section Edges
+  std::vector<Medit_element<3> > triangles;    ///< the section Triangles
+  std::vector<Medit_element<4> > tetrahedra;   ///< the section Tetrahedra
   std::vector<Medit_other_section> other_sections; ///< in file order, written after the tetrahedra
 
+  /// `points.size()`.
   std::size_t number_of_vertices() const { return points.size(); }
 
   friend bool operator==(const Medit_mesh& a, const Medit_mesh& b)
@@ -89,6 +97,7 @@ struct Medit_mesh
   }
 };
 
+/// \ingroup PkgMeshGradationIO
 /// Each distinct undirected edge of the mesh once, as (smaller, larger) vertex
 /// numbers, sorted: the edges of its Edges, Triangles and Tetrahedra. Vertices
 /// must be in range (the reader checks it).
@@ -114,18 +123,28 @@ inline std::vector<std::array<std::size_t, 2> > unique_edges(const Medit_mesh& m
   return e;
 }
 
+/// \ingroup PkgMeshGradationIO
 /// The points of a `Medit_mesh` as `Point_2` (D = 2, z ignored) or `Point_3` (D = 3)
-/// of `Simple_cartesian<double>`, keyed by vertex number.
+/// of `Simple_cartesian<double>`, keyed by vertex number: the `vertex_point_map`
+/// with which a 2D mesh is graded with 2x2 metrics.
+/// \tparam D the dimension of the points, 2 or 3.
+/// \cgalModels `ReadablePropertyMap`
 template <int D>
 struct Medit_point_map
 {
   static_assert(D == 2 || D == 3, "Medit_point_map: D is 2 or 3");
+  /// `CGAL::Simple_cartesian<double>`.
   typedef CGAL::Simple_cartesian<double> Kernel;
+  /// The vertex number.
   typedef std::size_t key_type;
+  /// `Kernel::Point_2` or `Kernel::Point_3`.
   typedef std::conditional_t<D == 2, Kernel::Point_2, Kernel::Point_3> value_type;
+  /// Points are returned by value.
   typedef value_type reference;
+  /// `boost::readable_property_map_tag`.
   typedef boost::readable_property_map_tag category;
 
+  /// The mesh whose points are read.
   const Medit_mesh* mesh = nullptr;
 
   friend value_type get(const Medit_point_map& map, std::size_t v)
@@ -138,6 +157,8 @@ struct Medit_point_map
   }
 };
 
+/// \ingroup PkgMeshGradationIO
+/// The point map of dimension `D` of the mesh `m`.
 template <int D>
 Medit_point_map<D> medit_point_map(const Medit_mesh& m)
 {
@@ -146,15 +167,18 @@ Medit_point_map<D> medit_point_map(const Medit_mesh& m)
 
 } // namespace IO
 
-/// \ingroup PkgMeshGradationRef
+/// \ingroup PkgMeshGradationMeshAccess
 /// Gradation access to a `Medit_mesh`: vertices 0 ... n-1, each distinct edge
 /// of its Edges, Triangles and Tetrahedra once, 3D points by default (pass
 /// `vertex_point_map(IO::medit_point_map<2>(mesh))` for 2D).
+/// \cgalModels `GradationGraphTraits`
 template <>
 struct Gradation_graph_traits<IO::Medit_mesh>
 {
+  /// The vertex number, from 0.
   typedef std::size_t vertex_descriptor;
 
+  /// 0, 1, ..., n-1.
   static std::vector<std::size_t> vertices(const IO::Medit_mesh& m)
   {
     std::vector<std::size_t> all(m.points.size());
@@ -171,6 +195,7 @@ struct Gradation_graph_traits<IO::Medit_mesh>
       f(e[0], e[1]);
   }
 
+  /// `IO::medit_point_map<3>(m)`.
   static IO::Medit_point_map<3> vertex_point_map(const IO::Medit_mesh& m) { return IO::medit_point_map<3>(m); }
 };
 

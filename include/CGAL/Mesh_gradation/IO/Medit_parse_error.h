@@ -13,7 +13,8 @@ namespace CGAL {
 namespace Mesh_gradation {
 namespace IO {
 
-/// Bad input in a Medit file: what the readers of <CGAL/Mesh_gradation/IO/Medit.h>
+/// \ingroup PkgMeshGradationIO
+/// Bad input in a Medit file: what the readers of `<CGAL/Mesh_gradation/IO/Medit.h>`
 /// throw. It is an `Invalid_input_error` whose `parameter()` is the file name;
 /// `line()` is the line (from 1) where the fault was found, 0 when it concerns
 /// the whole file (missing, unreadable, binary). `what()` is one line:
@@ -22,11 +23,14 @@ namespace IO {
 class Medit_parse_error : public Invalid_input_error
 {
 public:
+  /// The error `message` found at `line` (0: the whole file) of `file_name`.
   Medit_parse_error(const std::string& file_name, std::size_t line, const std::string& message)
     : Invalid_input_error(located(file_name, line, message), file_name), line_(line), message_(message)
   {}
 
+  /// The file name.
   const std::string& file_name() const { return parameter(); }
+  /// The line (from 1) where the fault was found, 0 when it concerns the whole file.
   std::size_t line() const { return line_; }
   /// The message without the location.
   const std::string& message() const { return message_; }

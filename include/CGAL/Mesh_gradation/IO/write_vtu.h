@@ -45,6 +45,7 @@ namespace CGAL {
 namespace Mesh_gradation {
 namespace IO {
 
+/// \ingroup PkgMeshGradationIO
 /// Optional arrays of `write_vtu()`; null pointers are not written.
 struct Vtu_fields
 {
@@ -168,7 +169,13 @@ inline void write_vtu(const std::string& file_name, const Medit_mesh& mesh, cons
 
 } // namespace internal
 
-/// Writes `mesh` with a size field (one size per vertex) as an ASCII `.vtu` file.
+/// \ingroup PkgMeshGradationIO
+/// Writes `mesh` with a size field (one size per vertex) as an ASCII VTK XML
+/// unstructured grid (`.vtu`) for ParaView: the points (z = 0 in 2D); the
+/// tetrahedra, triangles and edges of the mesh, then the edges of `fields.edges` as
+/// line cells; cell data `reference` (the Medit label, 0 on the added edges) and, with
+/// added edges, `graph_edge`, `gamma_before` and `gamma_after` (0 on the other cells);
+/// point data `size` and, if given, `modified`. Written under a temporary name and renamed.
 /// \throws std::invalid_argument for arrays of the wrong length, std::runtime_error
 ///         if the file cannot be written (an existing file is then unchanged).
 inline void write_vtu(const std::string& file_name, const Medit_mesh& mesh, const std::vector<double>& sizes,
@@ -179,7 +186,14 @@ inline void write_vtu(const std::string& file_name, const Medit_mesh& mesh, cons
   internal::write_vtu(file_name, mesh, a, fields);
 }
 
-/// Writes `mesh` with a metric field (`Eigen::Matrix2d` or `Matrix3d` per vertex).
+/// \ingroup PkgMeshGradationIO
+/// Writes `mesh` with a metric field (`Eigen::Matrix2d` or `Matrix3d` per vertex), as the
+/// overload for sizes does, with point data `size` the smallest size
+/// \f$ 1/\sqrt{\lambda_{max}} \f$, `metric` (9 components, row-major, for ParaView's
+/// Tensor Glyph filter; a 2D tensor is padded with 1 on the z diagonal) and
+/// `aspect_ratio` \f$ \sqrt{\lambda_{max}/\lambda_{min}} \f$.
+/// \tparam D 2 or 3.
+/// \throws as the overload for sizes.
 template <int D>
 void write_vtu(const std::string& file_name, const Medit_mesh& mesh,
                const std::vector<Eigen::Matrix<double, D, D> >& metrics, const Vtu_fields& fields = Vtu_fields())

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Builds the Mesh_gradation manual (user manual and reference manual) with
+# doxygen, as HTML, into the directory given as argument (default build-doc/,
+# relative to the current directory). Runs from any working directory.
+# Fails, with the warnings on stderr, if doxygen prints any warning.
+#
+#   bash doc/build_manual.sh [output directory]     # then open <output>/index.html
+set -euo pipefail
+
+source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+output_dir=${1:-build-doc}
+command -v doxygen > /dev/null || { echo "build_manual.sh: doxygen not found (apt-get install doxygen)" >&2; exit 2; }
+mkdir -p "$output_dir"
+output_dir=$(cd "$output_dir" && pwd)
+
+# The manual cites the examples as Mesh_gradation/<file>, as CGAL's manuals do;
+# they live in examples/, so doxygen reads them through a link of that name.
+example_dir=$(mktemp -d)
+trap 'rm -rf "$example_dir"' EXIT
+ln -s "$source_dir/examples" "$example_dir/Mesh_gradation"
+
+log="$output_dir/doxygen_warnings.log"   # WARN_LOGFILE of the Doxyfile
+messages="$example_dir/doxygen_messages.log"
+rm -f "$log"
+status=0
+(cd "$source_dir" &&
+  MG_SOURCE_DIR="$source_dir" MG_OUTPUT_DIR="$output_dir" MG_EXAMPLE_DIR="$example_dir" \
+    doxygen doc/Doxyfile) > "$messages" 2>&1 || status=$?
+
+# WARN_AS_ERROR=FAIL_ON_WARNINGS makes doxygen exit non-zero on a warning; the
+# warning log and everything else doxygen printed (QUIET=YES: nothing, unless
+# the configuration itself is faulty) are checked as well, so that nothing
+# doxygen reports can pass unnoticed.
+if [ -s "$log" ] || [ -s "$messages" ]; then
+  echo "build_manual.sh: doxygen warnings:" >&2
+  [ ! -s "$log" ] || cat "$log" >&2
+  [ ! -s "$messages" ] || cat "$messages" >&2
+  [ "$status" -ne 0 ] || status=1
+fi
+if [ "$status" -ne 0 ]; then
+  echo "build_manual.sh: FAILED (status $status)" >&2
+  exit "$status"
+fi
+echo "build_manual.sh: manual written to $output_dir/index.html"
