@@ -335,7 +335,7 @@ bool bench_cube(int n, const Options& o)
 {
   const Cube_mesh cube(n);
   std::printf("### Cube, n = %d: %zu vertices, %zu blocks\n\n", n, cube.points.size(),
-              MG::internal::Vertex_blocks(cube.points.size()).count());
+              MG::internal::Vertex_blocks::count_for(cube.points.size()));
   return bench_mesh(cube, cube.points, o);
 }
 
@@ -351,7 +351,7 @@ bool bench_delaunay(std::size_t number_of_points, const Options& o)
   const auto start = Clock::now();
   const Edge_list_mesh mesh = edge_list_of(CGAL::Delaunay_triangulation_3<K>(points.begin(), points.end()));
   std::printf("### Delaunay_triangulation_3 of %zu random points: %zu edges, %zu blocks (built in %.1f s)\n\n",
-              mesh.points.size(), mesh.edges.size(), MG::internal::Vertex_blocks(mesh.points.size()).count(),
+              mesh.points.size(), mesh.edges.size(), MG::internal::Vertex_blocks::count_for(mesh.points.size()),
               seconds_since(start));
   return bench_mesh(mesh, mesh.points, o);
 }
@@ -382,7 +382,7 @@ bool bench_mesh_3(const Options& o)
   const Edge_list_mesh mesh = edge_list_of(c3t3.triangulation());
   std::printf("### Mesh_3 of %s, cell size %g x diagonal: %zu vertices, %zu edges, %zu blocks (meshed in %.1f s)\n\n",
               o.mesh3.c_str(), o.mesh3_size, mesh.points.size(), mesh.edges.size(),
-              MG::internal::Vertex_blocks(mesh.points.size()).count(), seconds_since(start));
+              MG::internal::Vertex_blocks::count_for(mesh.points.size()), seconds_since(start));
   return bench_mesh(mesh, mesh.points, o);
 }
 

@@ -3,8 +3,8 @@
 //
 // The parallel traversal (CGAL::Parallel_tag, TBB):
 //  - sizes: the result equals the serial one bit for bit (the fixed point is
-//    unique), with every option, on a numbering that follows space (the cube)
-//    and on a random one (most edges then join blocks far apart);
+//    unique), with every option, on the cube and on a randomly numbered
+//    Delaunay graph;
 //  - tensors: the same result on 1, 2 and 4 threads, bit for bit, and every
 //    ALGORITHM.md section 6 invariant met (the result may differ from the
 //    serial one: the tensor fixed point depends on the order);
@@ -68,8 +68,8 @@ auto cube_size_map(std::vector<double>& h)
   return boost::make_iterator_property_map(h.begin(), boost::typed_identity_property_map<std::size_t>());
 }
 
-// A Delaunay graph whose vertices are numbered at random: most edges between
-// blocks then join blocks that are not consecutive (the serial "rest" phase).
+// A Delaunay graph whose vertices are numbered at random (the blocks are
+// slabs of space, whatever the numbering), plus a few long edges.
 struct Shuffled_delaunay
 {
   std::vector<graph_helpers::Point_3> points;
@@ -88,6 +88,9 @@ struct Shuffled_delaunay
       points[new_number[i]] = c.points[i];
     for(const auto& e : c.edges)
       edges.emplace_back(new_number[e.first], new_number[e.second]);
+    // And long edges, across many slabs: the serial "rest" phase has work.
+    for(int k = 0; k < 200; ++k)
+      edges.emplace_back(rng() % points.size(), rng() % points.size());
     g = graph_helpers::Graph(points.size());
     for(const auto& e : edges)
       boost::add_edge(e.first, e.second, g);
@@ -99,7 +102,7 @@ struct Shuffled_delaunay
 TEST_CASE("parallel sizes equal the serial ones bit for bit on the cube")
 {
   const Cube_mesh cube(40); // 68 921 vertices: 9 blocks
-  CHECK(MG::internal::Vertex_blocks(cube.points.size()).count() == 9);
+  CHECK(MG::internal::Vertex_blocks::count_for(cube.points.size()) == 9);
   for(const double gamma0 : {1.2, 1.5, 3.0}) {
     const std::vector<double> input = random_sizes(cube.points.size(), 7);
     std::vector<double> serial = input, parallel = input;
@@ -120,7 +123,7 @@ TEST_CASE("parallel sizes equal the serial ones with every option, on a random n
 {
   const Shuffled_delaunay d(30000, 11);
   const std::size_t n = d.points.size();
-  CHECK(MG::internal::Vertex_blocks(n).count() == 4);
+  CHECK(MG::internal::Vertex_blocks::count_for(n) == 4);
   const auto points = graph_helpers::point_map(d.points, d.g);
   const auto index = get(boost::vertex_index, d.g);
   std::mt19937 rng(5);
@@ -252,7 +255,7 @@ TEST_CASE("parallel tensors on random ellipsoids and a random numbering")
 TEST_CASE("below one block, Parallel_tag and Parallel_if_available_tag give the serial result")
 {
   const Cube_mesh cube(12); // 2197 vertices: one block
-  CHECK(MG::internal::Vertex_blocks(cube.points.size()).count() == 1);
+  CHECK(MG::internal::Vertex_blocks::count_for(cube.points.size()) == 1);
   std::vector<Metric> input;
   for(const auto& p : cube.points)
     input.push_back(diagonal_metric(example_1_sizes(p)));

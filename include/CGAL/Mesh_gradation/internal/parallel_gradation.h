@@ -2,25 +2,24 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The parallel traversal (CGAL::Parallel_tag). The vertices are cut into
-// blocks of consecutive numbers, and every edge belongs to one *scope*:
+// blocks, slabs of space (see Vertex_blocks), and every edge belongs to one
+// *scope*:
 //  - the inside of a block (both ends in it),
-//  - the seam between two consecutive blocks,
-//  - the rest (edges between blocks further apart).
+//  - the seam between two neighbouring slabs,
+//  - the rest (edges that span more than one slab).
 // A round runs four phases: the insides of all blocks, the even seams, the odd
 // seams, the rest. The scopes of one phase share no vertex, so each runs the
 // serial algorithm on its own edges in its own thread, with no lock and no
-// race; a scope starts with its edges that have an end changed since it last
-// ran, in canonical order. Rounds repeat until one changes nothing.
+// race; a scope starts from what changed since it last ran (for sizes its
+// changed vertices, for tensors its edges with a changed end, in canonical
+// order). Rounds repeat until one changes nothing.
 //
-// Determinism: the blocks depend on the number of vertices only, and each
-// scope's run only on what the earlier phases left, so the result is the same
-// whatever the number of threads and the scheduling. For sizes, the fixed
-// point of the per-edge law is unique (rounding is monotone), so the result is
-// the serial one bit for bit; for tensors the fixed point depends on the
-// order, and the result is another one that meets the same invariants.
-// Meshes whose numbering follows space (CGAL sorts points along a Hilbert
-// curve on insertion; structured meshes are numbered by rows) have few edges
-// outside the insides of blocks.
+// Determinism: the blocks depend on the points only, and each scope's run
+// only on what the earlier phases left, so the result is the same whatever
+// the number of threads and the scheduling. For sizes, the fixed point of the
+// per-edge law is unique (rounding is monotone), so the result is the serial
+// one bit for bit; for tensors the fixed point depends on the order, and the
+// result is another one that meets the same invariants.
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_PARALLEL_GRADATION_H
 #define CGAL_MESH_GRADATION_INTERNAL_PARALLEL_GRADATION_H
@@ -57,23 +56,65 @@ constexpr bool parallel_traversal()
   return parallel;
 }
 
-/// Blocks of consecutive vertex numbers, and the scopes of the edges.
+/// Blocks of vertices, and the scopes of the edges. The blocks are slabs
+/// across the longest side of the bounding box, with equal numbers of
+/// vertices (quantiles of that coordinate): a slab only meets its two
+/// neighbours, whatever the numbering of the vertices, so edges longer than a
+/// slab are the only ones left for the rest.
 /// Scopes 0..count-1: the insides of the blocks; count + b: the seam between
 /// blocks b and b + 1; 2 count - 1: the rest.
 class Vertex_blocks
 {
 public:
   // At most 16 blocks (enough work per phase for a few threads, few seams),
-  // at least 8192 vertices each; a power of two, so a block is a shift away.
+  // of at least 8192 vertices.
   static constexpr std::size_t maximum_count = 16;
-  static constexpr int minimum_shift = 13;
+  static constexpr std::size_t minimum_size = 8192;
 
-  explicit Vertex_blocks(std::size_t n) : n_(n)
+  /// Only the number of blocks, for `n` vertices.
+  static std::size_t count_for(std::size_t n)
   {
-    shift_ = minimum_shift;
-    while((std::size_t(1) << shift_) * maximum_count < n)
-      ++shift_;
-    count_ = (std::max)(std::size_t(1), (n + (std::size_t(1) << shift_) - 1) >> shift_);
+    return (std::max)(std::size_t(1), (std::min)(maximum_count, (n + minimum_size - 1) / minimum_size));
+  }
+
+  template <int Dimension>
+  explicit Vertex_blocks(const Edge_graph<Dimension>& g)
+    : count_(count_for(g.number_of_vertices())), block_(g.number_of_vertices(), 0), members_(count_)
+  {
+    const std::size_t n = g.number_of_vertices();
+    if(count_ > 1) {
+      // The longest side (the last of equal ones), and the count - 1 quantiles along it.
+      int axis = 0;
+      double longest = -1;
+      for(int i = 0; i < Dimension; ++i) {
+        double lo = g.position[0][std::size_t(i)], hi = lo;
+        for(const auto& p : g.position) {
+          lo = (std::min)(lo, p[std::size_t(i)]);
+          hi = (std::max)(hi, p[std::size_t(i)]);
+        }
+        if(hi - lo >= longest) {
+          longest = hi - lo;
+          axis = i;
+        }
+      }
+      std::vector<double> x(n);
+      for(std::size_t v = 0; v < n; ++v)
+        x[v] = g.position[v][std::size_t(axis)];
+      std::vector<double> bounds(count_ - 1);
+      auto from = x.begin();
+      for(std::size_t k = 1; k < count_; ++k) {
+        const auto nth = x.begin() + std::ptrdiff_t(k * n / count_);
+        std::nth_element(from, nth, x.end());
+        bounds[k - 1] = *nth;
+        from = nth;
+      }
+      for(std::size_t v = 0; v < n; ++v)
+        block_[v] = static_cast<unsigned char>(std::upper_bound(bounds.begin(), bounds.end(),
+                                                                g.position[v][std::size_t(axis)]) -
+                                               bounds.begin());
+    }
+    for(std::size_t v = 0; v < n; ++v)
+      members_[block_[v]].push_back(std::uint32_t(v));
   }
 
   std::size_t count() const { return count_; }
@@ -82,18 +123,14 @@ public:
 
   std::size_t scope(std::uint32_t u, std::uint32_t v) const
   {
-    std::size_t a = u >> shift_, b = v >> shift_;
+    std::size_t a = block_[u], b = block_[v];
     if(a > b)
       std::swap(a, b);
     return a == b ? a : (b == a + 1 ? count_ + a : rest());
   }
 
-  /// The vertices of block `b`: [first, last).
-  void block_range(std::size_t b, std::size_t& first, std::size_t& last) const
-  {
-    first = b << shift_;
-    last = (std::min)(n_, (b + 1) << shift_);
-  }
+  /// The vertices of block `b`, by increasing number.
+  const std::vector<std::uint32_t>& members(std::size_t b) const { return members_[b]; }
 
   /// The scopes of phase 0 (insides), 1 (even seams), 2 (odd seams), 3 (rest).
   std::vector<std::size_t> scopes_of_phase(int phase) const
@@ -111,8 +148,9 @@ public:
   }
 
 private:
-  std::size_t n_, count_;
-  int shift_;
+  std::size_t count_;
+  std::vector<unsigned char> block_; // block of each vertex
+  std::vector<std::vector<std::uint32_t> > members_;
 };
 
 /// Calls f(i) for i in [0, k), on as many threads as TBB gives.
@@ -181,7 +219,7 @@ Worklist_result run_worklist_in_parallel(const Edge_graph<Dimension>& g, const E
   Worklist_result result;
   if(m == 0)
     return result;
-  const Vertex_blocks blocks(n);
+  const Vertex_blocks blocks(g);
   const std::size_t number_of_scopes = blocks.number_of_scopes();
   std::vector<std::vector<std::uint32_t> > scope_edges(number_of_scopes), rings(number_of_scopes);
   for(std::size_t e = 0; e < m; ++e)
@@ -231,7 +269,7 @@ std::size_t grade_sizes_in_parallel(const Edge_graph<Dimension>& graph, const Gr
                                     const std::vector<unsigned char>& seeds = {})
 {
   const std::size_t n = graph.number_of_vertices();
-  const Vertex_blocks blocks(n);
+  const Vertex_blocks blocks(graph);
   std::vector<int> stamp(n, seeds.empty() ? 0 : -1);
   for(std::size_t v = 0; v < seeds.size(); ++v)
     if(seeds[v])
@@ -251,17 +289,9 @@ std::size_t grade_sizes_in_parallel(const Edge_graph<Dimension>& graph, const Gr
   const auto run_scope = [&](std::size_t s, int phase_id, std::size_t, std::size_t& visits, bool&) {
     const int since = last_run[s];
     const auto for_each_seed = [&](const auto& f) {
-      if(s < blocks.count()) {
-        std::size_t first, last;
-        blocks.block_range(s, first, last);
-        for(std::size_t v = first; v < last; ++v)
-          if(stamp[v] > since)
-            f(std::uint32_t(v));
-      } else {
-        for(const std::uint32_t v : ends[s])
-          if(stamp[v] > since)
-            f(v);
-      }
+      for(const std::uint32_t v : s < blocks.count() ? blocks.members(s) : ends[s])
+        if(stamp[v] > since)
+          f(v);
     };
     bool scope_changed = false;
     const auto in_scope = [&](std::uint32_t u, std::uint32_t v) { return blocks.scope(u, v) == s; };
