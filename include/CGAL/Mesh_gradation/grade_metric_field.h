@@ -54,7 +54,7 @@ frozen vertex; in the default mode no directional size ever grows.
         `grade_metric_field<CGAL::Parallel_tag>(g, metrics, np)`. A parallel run needs \tbb
         (`CGAL_LINKED_WITH_TBB`; `CGAL::Parallel_tag` without it does not compile,
         `CGAL::Parallel_if_available_tag` then runs sequentially). It processes the edges in
-        another order, which depends only on the number of vertices: its result is
+        another order, which depends only on the points: its result is
         deterministic (independent of the number of threads and of the scheduling) and meets
         the same invariants, but for general tensors it may differ from the sequential result
         (user manual, section \ref MGParallel).
