@@ -4,7 +4,8 @@
 // libFuzzer target: the per-edge seed law, through grade_metric_field on a
 // graph of two vertices and one edge, on tensors and edge vectors decoded from
 // the input. Checked after the edge is processed (to the law's fixed point):
-//  - the result is finite and SPD (both modes);
+//  - the result is finite, SPD (decided exactly) and read back by the kernel
+//    with finite positive sizes (both modes);
 //  - default mode: converged, or honestly not (stalled edges, the cap), never coarser
 //    (M_out - M_in PSD, relative, to 1e-7 + 1e3 eps cond(M_in)), and when
 //    converged the law's own gamma0 bound (the law applied to the result changes
@@ -34,6 +35,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <limits>
 #include <vector>
 
 namespace MG = CGAL::Mesh_gradation;
@@ -147,20 +149,28 @@ void run(Reader& in, std::uint8_t flags)
       fail("the map changed although an error was thrown");
     return;
   }
-  // Open finding (test/fuzz/findings/literal_mode_not_spd): the paper-literal
-  // mode can rebuild an indefinite follower when an aspect ratio near 1e8 is
-  // rotated (its small eigenvalue lost in double). Until that is fixed, the
-  // literal mode is only checked for finite output.
-  for(int i = 0; i < 2; ++i)
-    if(!M[i].allFinite() || (!literal && !invariant_checks::is_finite_spd(Metric((M[i] + M[i].transpose()) / 2))))
+  // Both modes: finite, SPD (decided exactly), and read back by the kernel
+  // with finite positive sizes (regression_literal_mode_not_spd: an exactly
+  // SPD literal-mode result of aspect ratio 1e8 had an eigenvalue of -2.3e-5
+  // in Eigen's double solver, and its size read back as NaN).
+  const MG::Eigen_metric_kernel<double, D> kernel;
+  for(int i = 0; i < 2; ++i) {
+    const Metric sym = (M[i] + M[i].transpose()) / 2;
+    const Vector sizes = kernel.decompose(sym).sizes;
+    if(!invariant_checks::is_finite_spd(sym) || !sizes.allFinite() || !(sizes.minCoeff() > 0)) {
+      std::cerr << "end " << i << (literal ? " (literal mode)" : "") << ", sizes read back " << sizes.transpose()
+                << "\nM0[0] =\n" << M0[0] << "\nM0[1] =\n" << M0[1] << "\nM[0] =\n" << M[0] << "\nM[1] =\n" << M[1] << "\n";
       fail("the result is not finite SPD");
+    }
+  }
   if(literal)
     return;
   // Not converged is reported, never hidden: either a stalled edge, or the
-  // visit cap. The cap is reached on one edge when a leader of extreme
-  // anisotropy (aspect ratio 1e4 or more) meets gamma0 close to 1: the
-  // never-coarser intersection closes the gap a little at each visit (an open
-  // finding, kept in the corpus as regression_slow_approach). Counted, and the
+  // visit cap. The cap was reached on one edge when a leader of extreme
+  // anisotropy (aspect ratio 1e4 or more) met gamma0 close to 1: the
+  // never-coarser intersection closed the gap a little at each visit
+  // (regression_slow_approach, aspect ratio 1.6e6: since the kernel decomposes
+  // such tensors accurately, a stalled edge after 5 visits). Counted, and the
   // result must still be finite, SPD and never coarser.
   if(!r.converged && r.stalled_edges == 0 && r.edge_visits < MG_FUZZ_MAXIMUM_EDGE_VISITS)
     fail("converged == false before the cap without a stalled edge");
@@ -168,8 +178,13 @@ void run(Reader& in, std::uint8_t flags)
   // double for an ill-conditioned input (eps times its condition number).
   for(int i = 0; i < 2; ++i) {
     const Metric in_i = (M0[i] + M0[i].transpose()) / 2;
-    const auto ev = Eigen::SelfAdjointEigenSolver<Metric>(in_i, Eigen::EigenvaluesOnly).eigenvalues();
-    const double tolerance = 1e-7 + 1e3 * 2.2e-16 * ev[D - 1] / ev[0];
+    // cond(M_in) in long double: Eigen's double solver can give an SPD input of
+    // aspect ratio 1e8 a negative smallest eigenvalue, and the tolerance a
+    // negative sign (regression_condition_in_double).
+    typedef Eigen::Matrix<long double, D, D> Wide;
+    const auto ev = Eigen::SelfAdjointEigenSolver<Wide>(in_i.template cast<long double>(), Eigen::EigenvaluesOnly).eigenvalues();
+    const double condition = ev[0] > 0 ? double(ev[D - 1] / ev[0]) : std::numeric_limits<double>::infinity();
+    const double tolerance = 1e-7 + 1e3 * 2.2e-16 * condition;
     const double worst = invariant_checks::worst_coarsening(in_i, M[i]);
     if(!(worst > -tolerance)) {
       std::cerr << "worst coarsening " << worst << " (tolerance " << tolerance << ") at end " << i

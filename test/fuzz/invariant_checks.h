@@ -3,7 +3,7 @@
 //
 // The ALGORITHM.md section 6 invariants of a graded tensor field, as functions
 // shared by test/test_robustness.cpp and the libFuzzer targets of test/fuzz/:
-// finite and SPD, never coarser (M_out - M_in positive semi-definite,
+// finite and SPD (decided exactly), never coarser (M_out - M_in positive semi-definite,
 // relative), and the law's own gamma0 bound: on every edge the law, applied to
 // the final tensors, changes nothing (for the seed law: along each pair of
 // matched principal directions the sizes differ by at most L ln(gamma0), up to
@@ -16,6 +16,8 @@
 #include <CGAL/Mesh_gradation/Edge_law_interface.h>
 #include <CGAL/Mesh_gradation/Eigen_metric_kernel.h>
 
+#include <CGAL/Exact_rational.h>
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -27,14 +29,31 @@
 
 namespace invariant_checks {
 
-/// Finite entries, symmetric, smallest eigenvalue > 0 with a finite size.
+/// Finite entries, symmetric, and positive definite, decided exactly: every
+/// pivot of Gaussian elimination (the leading principal minors' ratios) > 0,
+/// in exact rationals. An eigen-solver in double has an error of about eps
+/// lambda_max, which flips the sign of lambda_min at aspect ratios near 1e8
+/// (fuzzing: an exactly SPD literal-mode result, pivots 9e11, 4e11 and 1e-4,
+/// had an eigenvalue of -2.3e-5 in double).
 template <class Metric>
 bool is_finite_spd(const Metric& M)
 {
   if(!M.allFinite() || M != M.transpose())
     return false;
-  Eigen::SelfAdjointEigenSolver<Metric> s(M, Eigen::EigenvaluesOnly);
-  return s.eigenvalues()[0] > 0 && std::isfinite(1 / std::sqrt(s.eigenvalues()[0]));
+  constexpr int D = Metric::RowsAtCompileTime;
+  typedef CGAL::Exact_rational Q;
+  Q a[D][D];
+  for(int i = 0; i < D; ++i)
+    for(int j = 0; j < D; ++j)
+      a[i][j] = Q(M(i, j));
+  for(int k = 0; k < D; ++k) {
+    if(!(a[k][k] > 0))
+      return false;
+    for(int i = k + 1; i < D; ++i)
+      for(int j = k + 1; j < D; ++j)
+        a[i][j] -= a[i][k] * a[k][j] / a[k][k];
+  }
+  return true;
 }
 
 /// The most negative eigenvalue of M_in^{-1/2} (M_out - M_in) M_in^{-1/2}:

@@ -26,7 +26,9 @@
 namespace CGAL {
 namespace Mesh_gradation {
 
-/// The shape a metric's unit ball has, up to the isotropy tolerance.
+/// \ingroup PkgMeshGradationLaws
+/// The shape a metric's unit ball has, up to the isotropy tolerance
+/// (user manual, section \ref MGShapes).
 enum class Shape_class
 {
   isotropic, ///< all sizes equal: a sphere (a disk in 2D)
@@ -34,20 +36,33 @@ enum class Shape_class
   ellipsoid  ///< all sizes distinct (every anisotropic 2D metric)
 };
 
-/// \ingroup PkgMeshGradationRef
-/// Model of `MetricKernel` with Eigen: `FT` is the number type, `D` the dimension (2 or 3).
+/// \ingroup PkgMeshGradationLaws
+/// Model of `MetricKernel` with Eigen's fixed-size matrices.
 /// Eigen-decompositions use Eigen's iterative `SelfAdjointEigenSolver` (QR with
 /// Householder tridiagonalisation), not the closed-form `computeDirect()`,
-/// whose small eigenvalues are lost at large aspect ratios.
+/// whose small eigenvalues are lost at large aspect ratios. Its error is absolute
+/// (about eps times the largest eigenvalue): when the smallest eigenvalue it
+/// finds is below 4096 eps times the largest (aspect ratios beyond about 1e6),
+/// `decompose()` and `check()` redo the decomposition with a cyclic Jacobi
+/// method in long double, whose error is relative.
+///
+/// \tparam FT_ the number type (`double` by default).
+/// \tparam D the dimension, 2 or 3 (3 by default).
+///
+/// \cgalModels `MetricKernel`
 template <class FT_ = double, int D = 3>
 class Eigen_metric_kernel
 {
   static_assert(D == 2 || D == 3, "Eigen_metric_kernel: dimension 2 or 3");
 
 public:
+  /// The number type.
   typedef FT_ FT;
+  /// The dimension, 2 or 3.
   static constexpr int dimension = D;
+  /// A vector of `D` coordinates.
   typedef Eigen::Matrix<FT, D, 1> Vector;
+  /// A symmetric `D` x `D` matrix, the metric tensor.
   typedef Eigen::Matrix<FT, D, D> Metric;
   /// Orthonormal directions, as columns.
   typedef Eigen::Matrix<FT, D, D> Frame;
@@ -56,12 +71,13 @@ public:
   /// largest to the smallest (`sizes[0] >= ... >= sizes[D-1]`).
   struct Spectral_form
   {
-    Frame frame;
-    Vector sizes;
-    Shape_class shape = Shape_class::ellipsoid;
+    Frame frame;                                ///< the principal directions, as columns
+    Vector sizes;                               ///< the size along each column of `frame`, decreasing
+    Shape_class shape = Shape_class::ellipsoid; ///< `ellipsoid` unless set by `classify()`
     /// For a spheroid, the index of the axis direction (0 or 2); else -1.
     int axis = -1;
 
+    /// `sizes[0] / sizes[D-1]`, at least 1.
     FT aspect_ratio() const { return sizes[0] / sizes[D - 1]; }
     /// For a spheroid, the size shared by the plane directions.
     FT plane_size() const { return sizes[axis == 0 ? 1 : 0]; }
@@ -76,6 +92,14 @@ public:
     Eigen::SelfAdjointEigenSolver<Metric> solver(M);
     // Eigen sorts eigenvalues increasingly: sizes come out decreasing.
     Spectral_form s;
+    if(internal::beyond_solver_precision(solver.eigenvalues()[0], solver.eigenvalues()[D - 1])) {
+      // A spread near 1 / eps (aspect ratios near 1e8): see internal/metric_intersection.h.
+      const internal::Wide_jacobi_eigen<Metric> accurate(M);
+      s.frame = accurate.eigenvectors;
+      for(int i = 0; i < D; ++i)
+        s.sizes[i] = FT(1) / std::sqrt(accurate.eigenvalues[i]);
+      return s;
+    }
     s.frame = solver.eigenvectors();
     for(int i = 0; i < D; ++i)
       s.sizes[i] = FT(1) / std::sqrt(solver.eigenvalues()[i]);
@@ -89,9 +113,13 @@ public:
     for(int i = 0; i < D; ++i)
       lambda[i] = FT(1) / (sizes[i] * sizes[i]);
     Metric M = E * lambda.asDiagonal() * E.transpose();
-    return symmetrized(M);
+    if(!internal::beyond_solver_precision(lambda.minCoeff(), lambda.maxCoeff()))
+      return symmetrized(M);
+    // A spread near 1 / eps: the rounding can make the matrix indefinite.
+    return internal::positive_definite_composition(E, lambda, symmetrized(M));
   }
 
+  /// `compose(s.frame, s.sizes)`.
   Metric compose(const Spectral_form& s) const { return compose(s.frame, s.sizes); }
 
   /// The isotropic metric of size h: I / h^2.
@@ -348,13 +376,14 @@ public:
     return c.eigenvalues()[D - 1] > (1 + tolerance) * (1 + tolerance) + rounding;
   }
 
-  /// Matrix logarithm and exponential of symmetric matrices, via the spectrum.
+  /// Matrix logarithm of a symmetric positive definite matrix, via the spectrum.
   Metric log(const Metric& M) const
   {
     Eigen::SelfAdjointEigenSolver<Metric> s(M);
     return symmetrized(s.eigenvectors() * s.eigenvalues().array().log().matrix().asDiagonal() *
                        s.eigenvectors().transpose());
   }
+  /// Matrix exponential of a symmetric matrix, via the spectrum.
   Metric exp(const Metric& S) const
   {
     Eigen::SelfAdjointEigenSolver<Metric> s(S);
@@ -395,10 +424,13 @@ public:
     if((M - M.transpose()).norm() > symmetry_tolerance * norm)
       return "is not symmetric";
     Eigen::SelfAdjointEigenSolver<Metric> s(symmetrized(M), Eigen::EigenvaluesOnly);
-    if(!(s.eigenvalues()[0] > 0))
-      return "is not positive definite (smallest eigenvalue " + std::to_string(double(s.eigenvalues()[0])) + ")";
+    Vector ev = s.eigenvalues();
+    if(internal::beyond_solver_precision(ev[0], ev[D - 1])) // decide as decompose() reads it
+      ev = internal::Wide_jacobi_eigen<Metric>(symmetrized(M)).eigenvalues;
+    if(!(ev[0] > 0))
+      return "is not positive definite (smallest eigenvalue " + std::to_string(double(ev[0])) + ")";
     const FT lowest = std::sqrt((std::numeric_limits<FT>::min)()), highest = std::sqrt((std::numeric_limits<FT>::max)());
-    if(!(s.eigenvalues()[0] >= lowest) || !(s.eigenvalues()[dimension - 1] <= highest)) {
+    if(!(ev[0] >= lowest) || !(ev[dimension - 1] <= highest)) {
       char range[96];
       std::snprintf(range, sizeof(range), "[%.3g, %.3g]", double(lowest), double(highest));
       return "has an eigenvalue outside " + std::string(range) +
@@ -407,6 +439,7 @@ public:
     return {};
   }
 
+  /// \f$ (M + M^T)/2 \f$.
   static Metric symmetrized(const Metric& M) { return (M + M.transpose()) / 2; }
 };
 

@@ -16,27 +16,43 @@
 namespace CGAL {
 namespace Mesh_gradation {
 
-/// \ingroup PkgMeshGradationRef
-/// Anisotropic gradation that keeps the smaller sizes and the anisotropy:
-/// along each pair of matched principal directions of the two ends of an edge,
-/// the larger size is reduced to the smaller one plus L ln(gamma0) (eq. 11);
-/// the more anisotropic end (the leader) keeps its directions, the other (the
-/// follower) turns its directions toward the leader's by the anisotropy
-/// respect ratio alpha (eq. 9, 10).
+/// \ingroup PkgMeshGradationLaws
+/// The law of Li, Remacle, Chevaugeon and Shephard (2004), the default law of
+/// `grade_metric_field()`: anisotropic gradation that keeps the smaller sizes and
+/// the anisotropy. Along each pair of matched principal directions of the two ends
+/// of an edge, the larger size is reduced to the smaller one plus \f$ L\ln\gamma_0 \f$
+/// (eq. 11); the more anisotropic end (the leader) keeps its directions, the other
+/// (the follower) turns its directions toward the leader's by the anisotropy
+/// respect ratio \f$ \alpha \f$ (eq. 9, 10). The user manual describes it step by
+/// step (section \ref MGSeedLaw) and lists where it departs from the paper
+/// (section \ref MGDeviations).
+///
+/// \tparam MetricKernel a model of `MetricKernel`, e.g. `Eigen_metric_kernel<double, 3>`.
+///
+/// \cgalModels `EdgeGradationLaw`
 template <class MetricKernel>
 class Seed_gradation_law
 {
 public:
+  /// The metric kernel.
   typedef MetricKernel Metric_kernel;
+  /// `MetricKernel::FT`.
   typedef typename MetricKernel::FT FT;
+  /// `MetricKernel::Vector`.
   typedef typename MetricKernel::Vector Vector;
+  /// `MetricKernel::Metric`.
   typedef typename MetricKernel::Metric Metric;
+  /// `MetricKernel::Frame`.
   typedef typename MetricKernel::Frame Frame;
+  /// `MetricKernel::Spectral_form`, classified and snapped.
   typedef typename MetricKernel::Spectral_form Vertex_cache;
+  /// `MetricKernel::dimension`.
   static constexpr int dimension = MetricKernel::dimension;
 
+  /// The law on the kernel `kernel`.
   explicit Seed_gradation_law(const MetricKernel& kernel = MetricKernel()) : k_(kernel) {}
 
+  /// The kernel.
   const MetricKernel& metric_kernel() const { return k_; }
 
   /// The classified, snapped spectral form the law works with.
@@ -45,6 +61,9 @@ public:
     return k_.classify(k_.decompose(M), FT(settings.isotropy_tolerance));
   }
 
+  /// Processes the edge `pq` as `EdgeGradationLaw::operator()()` describes: writes
+  /// the new metric of each end it changes to `new_p` / `new_q` and returns the bits
+  /// of `Edge_change` of those ends.
   template <class EdgeView, class VertexView>
   unsigned operator()(const EdgeView& edge, const VertexView& p, const VertexView& q,
                       Metric& new_p, Metric& new_q, const Gradation_settings& settings) const

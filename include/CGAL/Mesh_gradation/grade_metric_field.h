@@ -318,9 +318,10 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
   report.edge_visits = run.edge_visits;
   report.number_of_vertices = n;
   report.number_of_edges = m;
-  // Never write garbage: a non-finite result (the tensor algebra can fail on
-  // input whose sizes span some 140 orders of magnitude on one edge, e.g.
-  // 1e70 next to 1e-70; found by fuzzing) is an error, with the map untouched.
+  // Never write garbage: a non-finite result is an error, with the map
+  // untouched. (Fuzzing once reached it with an indefinite input that the
+  // double eigen-solver called positive; check() now decides such tensors in
+  // long double. Sizes spanning more than about 1e19 on one edge can still.)
   for(std::size_t i = 0; i < n; ++i)
     if(!values[i].allFinite())
       throw Invalid_input_error(std::string(function_name) + ": the graded metric of " +

@@ -2,7 +2,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Intersection of two metrics by simultaneous reduction, made conservative
-// for badly conditioned inputs (the kernel's `intersect()`).
+// for badly conditioned inputs (the kernel's `intersect()`); and the accurate
+// eigenvalues the kernel falls back on where Eigen's solver loses the smallest
+// (spreads near 1 / eps: `decompose()`, `compose()`, `check()`).
 //
 // The symmetric form R = A^1/2 max(1, eig(A^-1/2 B A^-1/2)) A^1/2 is >= A by
 // construction, but R >= B only up to the eigensolver's error on a matrix
@@ -32,6 +34,8 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <type_traits>
 
@@ -78,6 +82,113 @@ Matrix raise_to(const Matrix& R, const Matrix& B)
     return R;
   return symmetric_part(Matrix(R + b.root * c.eigenvectors() * deficit.asDiagonal() *
                                        c.eigenvectors().transpose() * b.root));
+}
+
+// ---------------------------------------------------------------- accurate eigenvalues
+//
+// Eigen's SelfAdjointEigenSolver (Householder tridiagonalisation, then QR)
+// computes eigenvalues to about eps * lambda_max in absolute terms, so a
+// metric's smallest eigenvalue is lost as its spread lambda_max / lambda_min
+// nears 1 / eps (aspect ratios near 1e8), even when the matrix determines it
+// to full precision: measured on 2000 tensors per aspect ratio (sizes 1e-6 to
+// 1e2, rotated by less than 1e-8 radians), against 100-digit arithmetic, the
+// relative error of lambda_min was 5e-8 at an aspect ratio of 1e4, 5e-4 at
+// 1e6, 0.44 at 3e7, and at 1e8 3 % of the smallest eigenvalues came out
+// negative, depending on the order of the rows (fuzzing: a literal-mode
+// follower with pivots 9e11, 4e11 and 1e-4 in its exact LDL^T came out with
+// -2.3e-5, the tensor algebra then read a NaN size). The cyclic Jacobi method
+// with a relative stopping test is accurate on such graded matrices (Demmel and
+// Veselic, 1992): relative error 4e-16 on the same tensors. In long double it
+// also has eleven more bits on randomly rotated tensors: relative error 1.6e-3
+// at 1e8 (Eigen's solver: up to 15, and 5 % negative), none negative. 2 to 4
+// sweeps of D(D-1)/2 rotations, about 0.8 us in 3D.
+
+/// Whether Eigen's solver may get the smallest eigenvalue `smallest` of a
+/// symmetric matrix whose largest is `largest` wrong by more than about 1e-3
+/// (relative): `smallest` is below 2^12 eps `largest` (aspect ratios beyond
+/// 1e6), or not a number. Wide_jacobi_eigen decides then.
+template <class FT>
+bool beyond_solver_precision(FT smallest, FT largest)
+{
+  return !(smallest > 4096 * std::numeric_limits<FT>::epsilon() * largest);
+}
+
+/// Eigenvalues (increasing) and eigenvectors (columns, orthonormal) of the
+/// symmetric matrix whose lower triangle is that of M, by the cyclic Jacobi
+/// method in the wide type, each rotation skipped once |a_pq| <= eps
+/// sqrt(|a_pp a_qq|) (the relative test that keeps small eigenvalues of graded
+/// matrices). Deterministic; ties sorted by index.
+template <class Metric>
+struct Wide_jacobi_eigen
+{
+  typedef typename Metric::Scalar FT;
+  static constexpr int D = Metric::RowsAtCompileTime;
+  Eigen::Matrix<FT, D, 1> eigenvalues;
+  Metric eigenvectors;
+
+  explicit Wide_jacobi_eigen(const Metric& M)
+  {
+    typedef Intersection_number_type<FT> T;
+    typedef Eigen::Matrix<T, D, D> Wide;
+    const T eps = std::numeric_limits<T>::epsilon();
+    Wide A = Wide(M.template cast<T>().template selfadjointView<Eigen::Lower>());
+    Wide V = Wide::Identity();
+    for(int sweep = 0; sweep < 32; ++sweep) {
+      bool rotated = false;
+      for(int p = 0; p + 1 < D; ++p)
+        for(int q = p + 1; q < D; ++q) {
+          const T apq = A(p, q);
+          if(apq == 0 || std::abs(apq) <= eps * std::sqrt(std::abs(A(p, p) * A(q, q))))
+            continue;
+          rotated = true;
+          // The rotation that zeroes a_pq (Golub and Van Loan, sym.schur2).
+          const T theta = (A(q, q) - A(p, p)) / (2 * apq);
+          const T t = std::abs(theta) > 1 / eps ? 1 / (2 * theta)
+                                                : (theta >= 0 ? T(1) : T(-1)) / (std::abs(theta) + std::sqrt(1 + theta * theta));
+          const T c = 1 / std::sqrt(1 + t * t), s = t * c;
+          A(p, p) -= t * apq;
+          A(q, q) += t * apq;
+          A(p, q) = A(q, p) = 0;
+          for(int r = 0; r < D; ++r) {
+            if(r != p && r != q) {
+              const T arp = A(r, p), arq = A(r, q);
+              A(r, p) = A(p, r) = c * arp - s * arq;
+              A(r, q) = A(q, r) = s * arp + c * arq;
+            }
+            const T vrp = V(r, p), vrq = V(r, q);
+            V(r, p) = c * vrp - s * vrq;
+            V(r, q) = s * vrp + c * vrq;
+          }
+        }
+      if(!rotated)
+        break;
+    }
+    int order[D];
+    for(int i = 0; i < D; ++i)
+      order[i] = i;
+    std::stable_sort(order, order + D, [&A](int i, int j) { return A(i, i) < A(j, j); });
+    for(int i = 0; i < D; ++i) {
+      eigenvalues[i] = FT(A(order[i], order[i]));
+      eigenvectors.col(i) = V.col(order[i]).template cast<FT>();
+    }
+  }
+};
+
+/// M = E diag(lambda) E^T as rounded, for a spread of lambda near 1 / eps:
+/// the rounding of the entries (about eps lambda_max) can make it indefinite.
+/// If it did (Wide_jacobi_eigen decides, as the kernel reads it), add to the
+/// diagonal a bound of that rounding, 4 eps sum_j (|E| diag(lambda) |E|^T)_ij:
+/// diagonally dominant over the error, so that M >= E diag(lambda) E^T.
+template <class Frame, class Vector, class Metric>
+Metric positive_definite_composition(const Frame& E, const Vector& lambda, Metric M)
+{
+  typedef typename Metric::Scalar FT;
+  if(M.isDiagonal(FT(0)) || Wide_jacobi_eigen<Metric>(M).eigenvalues[0] > 0)
+    return M; // diagonal: exact
+  const Metric bound = E.cwiseAbs() * lambda.asDiagonal() * E.cwiseAbs().transpose();
+  for(int i = 0; i < Metric::RowsAtCompileTime; ++i)
+    M(i, i) += 4 * std::numeric_limits<FT>::epsilon() * bound.row(i).sum();
+  return M;
 }
 
 /// A minimal upper bound of A and B in the Loewner order, conservative in
