@@ -113,12 +113,8 @@ public:
   static constexpr Id none = (std::numeric_limits<Id>::max)();
 
   /// `sizes`: the current size of each vertex, all finite and >= 0; push a
-  /// vertex after lowering its size.
-  explicit Size_queue(const std::vector<double>& sizes)
-    : Size_queue(sizes, sizes.empty() ? 0. : *std::min_element(sizes.begin(), sizes.end()))
-  {}
-
-  /// `smallest`: at most the size of every vertex pushed first.
+  /// vertex after lowering its size. `smallest`: at most the size of every
+  /// vertex pushed first.
   Size_queue(const std::vector<double>& sizes, double smallest)
     : size_(sizes.data()), settled_((sizes.size() + 63) / 64, 0), last_(key(smallest))
   {}
