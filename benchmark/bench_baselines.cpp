@@ -14,7 +14,10 @@
 // is not in their times. The package is timed twice: the whole public call
 // (snapshot + checks + traversal + commit) and its traversal alone on the same
 // snapshot (internal::run_worklist / internal::grade_sizes_exactly), the
-// like-for-like comparison with the baselines.
+// like-for-like comparison with the baselines. On the diagonal field the call
+// grades axis by axis (the exact solution of a unique fixed point, user manual
+// section MGDiagonal), so "whole call" is that algorithm and "traversal" the
+// first-in-first-out worklist it replaces there.
 //
 // Usage: bench_baselines [--n 32,64] [--gammas 1.5,2] [--runs 5]
 //                        [--baseline-runs 5] [--max-sweeps 100000]
@@ -215,12 +218,21 @@ void bench_cube(int n, const Options& o)
       r_jacobi = baseline::jacobi_metric(g, law, settings, beta, v, o.max_sweeps);
     });
     check(report.converged && worklist.converged && r_fifo.converged && r_jacobi.converged, "tensor convergence");
-    check(report.edge_visits == worklist.edge_visits, "tensor: call and traversal visit counts");
     double call_vs_traversal = 0;
     for(std::size_t i = 0; i < nv; ++i)
       call_vs_traversal = (std::max)(call_vs_traversal,
                                      relative_difference(field[snapshot.vertices[i]], package[i]));
-    check(call_vs_traversal == 0, "tensor: the call writes the traversal's values");
+    if(o.rotated) {
+      check(report.edge_visits == worklist.edge_visits, "tensor: call and traversal visit counts");
+      check(call_vs_traversal == 0, "tensor: the call writes the traversal's values");
+    } else {
+      // A diagonal field: the call grades it exactly, axis by axis (3 visits
+      // per edge); the traversal reaches the same field within its tolerances.
+      check(report.edge_visits == 3 * m, "tensor: the call grades the diagonal field axis by axis");
+      check(call_vs_traversal < 1e-5, "tensor: the call's exact field is the traversal's, to 1e-5");
+      std::printf("diagonal field, n = %d, gamma0 = %g: call (axis by axis) against traversal, largest relative "
+                  "difference %.1e\n", n, gamma0, call_vs_traversal);
+    }
     const double d_fifo = max_difference(fifo, package), d_jacobi = max_difference(jacobi, package);
     char row[1024];
     std::snprintf(row, sizeof row,

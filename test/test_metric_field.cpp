@@ -11,6 +11,7 @@
 #include "test_harness.h"
 #include "tensor_helpers.h"
 #include "graph_helpers.h"
+#include "worklist_seed_law.h"
 
 #include <CGAL/Mesh_gradation.h>
 
@@ -231,6 +232,68 @@ TEST_CASE("axis-aligned on a 2D Delaunay triangulation, with frozen vertices and
   }
   CHECK(bad == 0);
   CHECK(frozen_changed == 0);
+}
+
+TEST_CASE("diagonal fields are graded axis by axis: the scalar Dijkstra bit for bit, 3 visits per edge")
+{
+  std::mt19937 rng(21);
+  const auto dt = random_delaunay_3(700, 5);
+  Indexed_graph ig(dt.points.size(), dt.edges);
+  const std::size_t n = dt.points.size();
+  std::vector<Eigen::Matrix3d> input;
+  for(std::size_t i = 0; i < n; ++i)
+    input.push_back(diagonal_metric(random_sizes(rng)));
+  const auto np = MG::parameters::vertex_point_map(point_map(dt.points, ig.g)).gradation_ratio(1.4);
+
+  std::vector<Eigen::Matrix3d> M = input;
+  const auto r = MG::grade_metric_field(ig.g, vector_map(M, ig.g), np);
+  CHECK(r.converged && r.stalled_edges == 0 && r.edge_visits == 3 * r.number_of_edges);
+  // Each axis: the Dijkstra's sizes, written as 1 / h^2 where they dropped, the
+  // input's entry elsewhere; the off-diagonal entries stay exactly zero.
+  std::size_t differ = 0, modified = 0;
+  for(int axis = 0; axis < 3; ++axis) {
+    std::vector<double> h(n);
+    for(std::size_t i = 0; i < n; ++i)
+      h[i] = 1 / std::sqrt(input[i](axis, axis));
+    MG::grade_size_field(ig.g, vector_map(h, ig.g), np);
+    for(std::size_t i = 0; i < n; ++i) {
+      const double before = 1 / std::sqrt(input[i](axis, axis));
+      const double expected = before - h[i] > 1e-12 * before ? 1 / (h[i] * h[i]) : input[i](axis, axis);
+      differ += M[i](axis, axis) != expected || M[i](axis, (axis + 1) % 3) != 0 || M[i]((axis + 1) % 3, axis) != 0;
+    }
+  }
+  for(std::size_t i = 0; i < n; ++i)
+    modified += M[i] != input[i];
+  CHECK(differ == 0);
+  CHECK(modified == r.modified_vertices && modified > 300);
+
+  // Idempotent: the graded field is an exact fixed point.
+  const auto again = MG::grade_metric_field(ig.g, vector_map(M, ig.g), np);
+  CHECK(again.modified_vertices == 0 && again.edge_visits == 3 * again.number_of_edges);
+
+  // The worklist reaches the same field within its tolerances (snapping at
+  // tau = 1e-6, change tolerance 1e-12), in more visits.
+  std::vector<Eigen::Matrix3d> W = input;
+  const auto w = MG::grade_metric_field(ig.g, vector_map(W, ig.g), np.gradation_law(Worklist_seed_law()));
+  CHECK(w.converged && w.edge_visits > r.edge_visits / 3);
+  double worst = 0;
+  for(std::size_t i = 0; i < n; ++i)
+    worst = (std::max)(worst, (W[i] - M[i]).norm() / M[i].norm());
+  CHECK(worst < 4e-6);
+
+  // The physical-space law acts per axis too: the same field; the metric-space
+  // law does not (it scales every size by the edge's length in the metric).
+  std::vector<Eigen::Matrix3d> P = input, S = input;
+  const auto p = MG::grade_metric_field(ig.g, vector_map(P, ig.g), np.gradation_law(MG::Physical_space_gradation_law<K3>()));
+  const auto s = MG::grade_metric_field(ig.g, vector_map(S, ig.g), np.gradation_law(MG::Metric_space_gradation_law<K3>()));
+  CHECK(p.edge_visits == r.edge_visits && P == M);
+  CHECK(s.converged && S != M);
+
+  // A cap below the 3 visits per edge that the exact solution needs: the
+  // worklist runs, and stops at the cap.
+  std::vector<Eigen::Matrix3d> C = input;
+  const auto c = MG::grade_metric_field(ig.g, vector_map(C, ig.g), np.maximum_edge_visits(3 * r.number_of_edges - 1));
+  CHECK(c.edge_visits <= 3 * r.number_of_edges - 1);
 }
 
 TEST_CASE("rotation equivariance, idempotence, never coarser on random ellipsoids (3D)")

@@ -16,6 +16,7 @@
 #include "graph_helpers.h"
 #include "fuzz/invariant_checks.h"
 #include "structured_cube_mesh.h"
+#include "worklist_seed_law.h"
 
 #include <CGAL/Mesh_gradation.h>
 
@@ -216,7 +217,18 @@ TEST_CASE("parallel tensors: the same on 1, 2 and 4 threads, and every invariant
   std::vector<std::pair<std::size_t, std::size_t> > cube_edges;
   MG::Gradation_graph_traits<Cube_mesh>::for_each_edge(
     cube, [&](std::size_t a, std::size_t b) { cube_edges.emplace_back(a, b); });
-  const auto np = MG::parameters::gradation_ratio(1.5);
+
+  // Graded axis by axis, the axes in parallel: the serial result, bit for bit.
+  const auto exact = MG::parameters::gradation_ratio(1.5);
+  Tensor_run serial{input, {}};
+  serial.report = MG::grade_metric_field(
+    cube, boost::make_iterator_property_map(serial.M.begin(), boost::typed_identity_property_map<std::size_t>()), exact);
+  const Tensor_run axes = grade_tensors_in_parallel(cube, input, exact, 2);
+  CHECK(count_differences(serial.M, axes.M) == 0 && serial.report.modified_vertices > input.size() / 2);
+  CHECK(serial.report.edge_visits == 3 * serial.report.number_of_edges && axes.report.edge_visits == serial.report.edge_visits);
+
+  // The worklist's parallel order.
+  const auto np = MG::parameters::gradation_ratio(1.5).gradation_law(Worklist_seed_law());
   const Tensor_run one = grade_tensors_in_parallel(cube, input, np, 1);
   const Tensor_run two = grade_tensors_in_parallel(cube, input, np, 2);
   const Tensor_run four = grade_tensors_in_parallel(cube, input, np, 4);
@@ -259,7 +271,7 @@ TEST_CASE("below one block, Parallel_tag and Parallel_if_available_tag give the 
   std::vector<Metric> input;
   for(const auto& p : cube.points)
     input.push_back(diagonal_metric(example_1_sizes(p)));
-  const auto np = MG::parameters::gradation_ratio(1.5);
+  const auto np = MG::parameters::gradation_ratio(1.5).gradation_law(Worklist_seed_law());
   Tensor_run serial{input, {}};
   serial.report = MG::grade_metric_field(
     cube, boost::make_iterator_property_map(serial.M.begin(), boost::typed_identity_property_map<std::size_t>()), np);

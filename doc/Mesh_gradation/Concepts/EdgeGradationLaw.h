@@ -127,5 +127,14 @@ public:
                       Metric& new_p, Metric& new_q,
                       const CGAL::Mesh_gradation::Gradation_settings& settings) const;
 
+  /// <i>Optional</i>: returns `true` if, whenever both metrics are diagonal, the law
+  /// reduces each diagonal size \f$ h_k = 1/\sqrt{M_{kk}} \f$ as the isotropic law does,
+  /// \f$ h_k \leftarrow \min(h_k, h'_k + L\beta) \f$ at each end against the other, and
+  /// leaves the metrics diagonal. The field's fixed point is then unique, and
+  /// `grade_metric_field()` computes it exactly, axis by axis, when every input metric is
+  /// diagonal and the kernel reads diagonals (user manual, section \ref MGDiagonal). A law
+  /// without this member, or that returns `false`, always goes through the traversal.
+  bool grades_diagonal_metrics_per_axis() const;
+
   /// @}
 };

@@ -116,6 +116,16 @@ public:
   /// Returns the isotropic metric of size `h`, \f$ I / h^2 \f$.
   Metric isotropic(FT h) const;
 
+  /// <i>Optional</i>: writes the diagonal of `M` to `lambda` and returns `true` if every
+  /// off-diagonal entry of `M` is zero. With `diagonal_metric()`, and `FT` = `double`, it lets
+  /// `grade_metric_field()` grade a diagonal field exactly, axis by axis (user manual, section
+  /// \ref MGDiagonal); a kernel without them always goes through the traversal.
+  bool diagonal_of(const Metric& M, Vector& lambda) const;
+
+  /// <i>Optional</i>, with `diagonal_of()`: returns the diagonal metric
+  /// \f$ \mathrm{diag}(\lambda_i) \f$.
+  Metric diagonal_metric(const Vector& lambda) const;
+
   /*!
   Classifies `s` with the relative tolerance `tau` and snaps its sizes.
   With the sizes \f$ h_1 \ge h_2 \ge h_3 \f$ of `s`:

@@ -125,6 +125,22 @@ public:
   /// The isotropic metric of size h: I / h^2.
   Metric isotropic(FT h) const { return Metric::Identity() / (h * h); }
 
+  /// Writes the diagonal of `M` to `lambda`, and returns `true` if every
+  /// off-diagonal entry is zero (the diagonal is then the eigenvalues along the
+  /// coordinate axes).
+  bool diagonal_of(const Metric& M, Vector& lambda) const
+  {
+    lambda = M.diagonal();
+    for(int i = 0; i < D; ++i)
+      for(int j = 0; j < D; ++j)
+        if(i != j && M(i, j) != FT(0))
+          return false;
+    return true;
+  }
+
+  /// The diagonal metric diag(lambda).
+  Metric diagonal_metric(const Vector& lambda) const { return lambda.asDiagonal(); }
+
   /// Classifies with the relative tolerance `tau` and snaps: an isotropic
   /// metric's sizes become its smallest size, a spheroid's plane sizes the
   /// smaller of the two near-equal ones. Snapping only refines.
@@ -423,10 +439,15 @@ public:
     const FT norm = M.norm();
     if((M - M.transpose()).norm() > symmetry_tolerance * norm)
       return "is not symmetric";
-    Eigen::SelfAdjointEigenSolver<Metric> s(symmetrized(M), Eigen::EigenvaluesOnly);
-    Vector ev = s.eigenvalues();
-    if(internal::beyond_solver_precision(ev[0], ev[D - 1])) // decide as decompose() reads it
-      ev = internal::Wide_jacobi_eigen<Metric>(symmetrized(M)).eigenvalues;
+    Vector ev;
+    if(diagonal_of(M, ev)) { // the eigenvalues, exactly
+      std::sort(ev.data(), ev.data() + D);
+    } else {
+      Eigen::SelfAdjointEigenSolver<Metric> s(symmetrized(M), Eigen::EigenvaluesOnly);
+      ev = s.eigenvalues();
+      if(internal::beyond_solver_precision(ev[0], ev[D - 1])) // decide as decompose() reads it
+        ev = internal::Wide_jacobi_eigen<Metric>(symmetrized(M)).eigenvalues;
+    }
     if(!(ev[0] > 0))
       return "is not positive definite (smallest eigenvalue " + std::to_string(double(ev[0])) + ")";
     const FT lowest = std::sqrt((std::numeric_limits<FT>::min)()), highest = std::sqrt((std::numeric_limits<FT>::max)());

@@ -25,7 +25,9 @@ struct Gradation_report
   /// the bound. Always 0 for `grade_size_field()`.
   std::size_t stalled_edges = 0;
   /// Number of edge examinations. For `grade_size_field()` each edge is examined
-  /// once from each end (two per edge); for tensors, once per queue visit.
+  /// once from each end (two per edge); for tensors, once per queue visit, and
+  /// for a diagonal field graded axis by axis once per axis (user manual,
+  /// section \ref MGDiagonal).
   std::size_t edge_visits = 0;
   /// Number of vertices whose value was changed.
   std::size_t modified_vertices = 0;

@@ -76,6 +76,12 @@ public:
   /// The kernel.
   const MetricKernel& metric_kernel() const { return k_; }
 
+  /// Whether, on two diagonal metrics, the law reduces each diagonal size as the
+  /// isotropic law does: only in physical space (\f$ t = 1 \f$), where every
+  /// principal size grows by \f$ L\beta \f$; then `grade_metric_field()` may grade
+  /// a diagonal field axis by axis (section \ref MGDiagonal).
+  bool grades_diagonal_metrics_per_axis() const { return t_ == 1; }
+
   /// The spectral form of `M` (`MetricKernel::decompose()`).
   Vertex_cache make_cache(const Metric& M, const Gradation_settings&) const { return k_.decompose(M); }
 

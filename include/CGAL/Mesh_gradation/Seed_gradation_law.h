@@ -55,6 +55,12 @@ public:
   /// The kernel.
   const MetricKernel& metric_kernel() const { return k_; }
 
+  /// `true`: on two diagonal metrics the law reduces each diagonal size as the
+  /// isotropic law does, in both modes (the frames are the axes, so no
+  /// direction turns), and `grade_metric_field()` may grade a diagonal field
+  /// axis by axis (section \ref MGDiagonal).
+  bool grades_diagonal_metrics_per_axis() const { return true; }
+
   /// The classified, snapped spectral form the law works with.
   Vertex_cache make_cache(const Metric& M, const Gradation_settings& settings) const
   {

@@ -16,6 +16,7 @@
 #include <CGAL/Mesh_gradation/internal/error_messages.h>
 #include <CGAL/Mesh_gradation/internal/exact_size_gradation.h>
 #include <CGAL/Mesh_gradation/internal/parallel_gradation.h>
+#include <CGAL/Mesh_gradation/internal/per_axis_gradation.h>
 #include <CGAL/Mesh_gradation/internal/worklist_gradation.h>
 #include <CGAL/Mesh_gradation/parameters.h>
 
@@ -48,6 +49,12 @@ history of insertions and removals. Along every pair of directions the seed law 
 on an edge, a converged result satisfies \f$ |h_p - h_q| \le L \ln\gamma_0 \f$ (up to the
 change tolerance \f$ 10^{-12} \f$, relative), except where the reduction would fall on a
 frozen vertex; in the default mode no directional size ever grows.
+
+A diagonal field (every tensor diagonal in the coordinate axes, as in the seed paper's
+example 1) graded by a law that acts on diagonal tensors axis by axis (`Seed_gradation_law`,
+`Physical_space_gradation_law`) has a unique fixed point, and is graded exactly instead, axis
+by axis, by the algorithm of `grade_size_field()` (section \ref MGDiagonal): the result is
+\f$ d \f$ independent scalar gradations, in \f$ d \f$ edge visits per edge.
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default), `CGAL::Parallel_tag` or
         `CGAL::Parallel_if_available_tag`, given as the first explicit template argument:
@@ -137,7 +144,8 @@ frozen vertex; in the default mode no directional size ever grows.
     \cgalParamType{`std::size_t`}
     \cgalParamDefault{\f$ \max(10^6, 1000\,|E|) \f$, with \f$ |E| \f$ the number of edges}
     \cgalParamExtra{A parallel run may pass the cap by the visits of the scopes that run at the
-      same time as the one that reaches it.}
+      same time as the one that reaches it. A diagonal field is graded axis by axis
+      (section \ref MGDiagonal) only if the cap is at least \f$ d \, |E| \f$.}
   \cgalParamNEnd
 
   \cgalParamNBegin{changed_vertices}
@@ -205,7 +213,8 @@ frozen vertex; in the default mode no directional size ever grows.
 \cgalNamedParamsEnd
 
 \returns a `Gradation_report`: `converged` is `false` if the visit cap stopped the run or if
-         edges stalled (`stalled_edges`); `edge_visits` counts the queue visits.
+         edges stalled (`stalled_edges`); `edge_visits` counts the queue visits (for a diagonal
+         field graded axis by axis, each edge once per axis).
 \throws Invalid_input_error for a tensor that is not valid for the kernel (finite, symmetric
         within \f$ 10^{-10} \f$ relative, positive definite, eigenvalues in range), an
         `isotropy_tolerance` outside \f$ [10^{-12}, 10^{-5}] \f$, a graded tensor that is not
@@ -298,10 +307,22 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
   const std::size_t default_cap = (std::max)(std::size_t(1000000), 1000 * m);
   const std::size_t cap = choose_parameter(get_parameter(np, internal_np::maximum_edge_visits), default_cap);
 
-  const std::vector<Metric> input = values;
-  const internal::Edge_table edges = internal::make_edge_table(snapshot.graph);
+  // A diagonal field has a unique fixed point, found exactly axis by axis
+  // (section MGDiagonal); it needs d visits per edge, so a smaller cap keeps
+  // the worklist, which stops at the cap.
+  const bool per_axis = cap >= std::size_t(D) * m && internal::can_grade_per_axis(kernel, law, values);
+  const internal::Edge_table edges = per_axis ? internal::Edge_table() : internal::make_edge_table(snapshot.graph);
   const auto progress = [&](std::size_t visits, std::size_t queued) { visitor.on_progress(visits, queued); };
   const auto grade = [&](const auto& rate) {
+    if(per_axis) {
+      std::vector<unsigned char> seeds = changed;
+      internal::add_neighbours(snapshot.graph, seeds);
+      internal::Worklist_result exact;
+      exact.edge_visits = internal::grade_per_axis<parallel>(snapshot.graph, kernel, rate, frozen, seeds,
+                                                               settings.change_tolerance, values);
+      visitor.on_progress(exact.edge_visits, 0);
+      return exact;
+    }
     if constexpr(parallel)
       return internal::run_worklist_in_parallel(snapshot.graph, edges, law, settings, rate, frozen, changed, values,
                                                 cap, progress);
@@ -329,13 +350,18 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
                                   " is not finite: the tensor algebra failed on the sizes around it (too many orders"
                                   " of magnitude apart); nothing was written",
                                 "metrics", i, {snapshot.graph.position[i].begin(), snapshot.graph.position[i].end()});
-  // Commit: only now is the caller's map written, and only where a tensor changed.
-  for(std::size_t i = 0; i < n; ++i)
-    if(values[i] != input[i]) {
+  // Commit: only now is the caller's map written, and only where a tensor
+  // changed. The input is read again rather than kept (72 bytes per vertex):
+  // nothing has been written yet.
+  for(std::size_t i = 0; i < n; ++i) {
+    const Metric read = get(metrics, snapshot.vertices[i]);
+    const Metric input = read == read.transpose() ? read : Kernel::symmetrized(read);
+    if(values[i] != input) {
       put(metrics, snapshot.vertices[i], values[i]);
-      visitor.on_vertex_modified(snapshot.vertices[i], input[i], values[i]);
+      visitor.on_vertex_modified(snapshot.vertices[i], input, values[i]);
       ++report.modified_vertices;
     }
+  }
   visitor.on_finished(report);
   return report;
 }
