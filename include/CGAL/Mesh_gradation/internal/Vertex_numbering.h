@@ -39,6 +39,7 @@ class Integer_numbering
 {
 public:
   void insert(std::size_t key, std::uint32_t number) { pending_.emplace_back(key, number); }
+  void reserve(std::size_t n) { pending_.reserve(n); }
 
   /// Builds the table; returns the number of a vertex whose key repeats an
   /// earlier one, or no_number.
@@ -197,6 +198,15 @@ public:
       if(!hashed_.emplace(v, number).second && duplicate_ == no_number)
         duplicate_ = number;
     }
+  }
+
+  /// Room for `n` vertices (a hint).
+  void reserve(std::size_t n)
+  {
+    if constexpr(use_index_map || use_integer)
+      integer_.reserve(n);
+    else if constexpr(!use_address)
+      hashed_.reserve(n);
   }
 
   /// Call once all vertices are inserted. Returns the number of a vertex whose

@@ -85,11 +85,12 @@ bool can_grade_per_axis(const Kernel& kernel, const Law& law, const std::vector<
 
 /// Grades a diagonal field (can_grade_per_axis() true) in place: on each axis,
 /// the sizes 1 / sqrt(M_kk) by the exact Dijkstra, from `seeds` (empty: every
-/// vertex). Only the entries of the axes whose size dropped by more than
-/// `change_tolerance` (relative) are rewritten, as 1 / h^2. With `Parallel`, the axes run at the same time (each one alone
-/// is deterministic, so the result is the same). Returns the edge visits:
-/// each edge once per axis and per end settled, counted as one visit per
-/// two arcs examined, so a full grading visits each edge d times.
+/// vertex). Only the entries whose size dropped by more than `change_tolerance`
+/// (relative) are rewritten, as 1 / h^2. Sequentially, one axis's sizes are in
+/// memory at a time; with `Parallel`, the axes run at the same time and are
+/// written afterwards (each one alone is deterministic: the same result).
+/// Returns the edge visits: one per two arcs examined, so a full grading
+/// visits each edge d times (once per axis).
 template <bool Parallel, class Kernel, int D, class GrowthRate, class Metric>
 std::size_t grade_per_axis(const Edge_graph<D>& graph, const Kernel& kernel, const GrowthRate& rate,
                            const std::vector<unsigned char>& frozen, const std::vector<unsigned char>& seeds,
@@ -98,40 +99,49 @@ std::size_t grade_per_axis(const Edge_graph<D>& graph, const Kernel& kernel, con
   if constexpr(Kernel_reads_diagonals<Kernel>::value) {
     typedef typename Kernel::Vector Vector;
     const std::size_t n = values.size();
-    std::vector<Vector> graded(n);
-    for(std::size_t i = 0; i < n; ++i)
-      kernel.diagonal_of(values[i], graded[i]);
-    std::size_t arcs[D] = {};
-    const auto grade_axis = [&](std::size_t k) {
+    const auto axis_sizes = [&](int k) {
       std::vector<double> h(n);
-      for(std::size_t i = 0; i < n; ++i)
-        h[i] = 1. / std::sqrt(graded[i][k]);
-      arcs[k] = grade_sizes_exactly(graph, rate, frozen, h, seeds);
-      // As the law's own test: a drop of at most the change tolerance is not
-      // applied. Without it, the rounding of 1 / sqrt(1 / h^2) would let a
-      // second grading move sizes by an ulp, and grading would not be idempotent.
+      Vector lambda;
       for(std::size_t i = 0; i < n; ++i) {
-        const double before = 1. / std::sqrt(graded[i][k]);
-        if(before - h[i] > change_tolerance * before)
-          graded[i][k] = 1. / (h[i] * h[i]);
+        kernel.diagonal_of(values[i], lambda);
+        h[i] = 1. / std::sqrt(lambda[k]);
+      }
+      return h;
+    };
+    // As the law's own test: a drop of at most the change tolerance is not
+    // applied. Without it, the rounding of 1 / sqrt(1 / h^2) would let a
+    // second grading move sizes by an ulp, and grading would not be idempotent.
+    const auto write_axis = [&](int k, const std::vector<double>& h) {
+      Vector lambda;
+      for(std::size_t i = 0; i < n; ++i) {
+        kernel.diagonal_of(values[i], lambda);
+        const double before = 1. / std::sqrt(lambda[k]);
+        if(before - h[i] > change_tolerance * before) {
+          lambda[k] = 1. / (h[i] * h[i]);
+          values[i] = kernel.diagonal_metric(lambda);
+        }
       }
     };
-    if constexpr(Parallel)
-      for_each_index_in_parallel(D, grade_axis);
-    else
-      for(std::size_t k = 0; k < D; ++k)
-        grade_axis(k);
-
-    Vector lambda;
-    for(std::size_t i = 0; i < n; ++i) {
-      kernel.diagonal_of(values[i], lambda);
-      if(graded[i] != lambda)
-        values[i] = kernel.diagonal_metric(graded[i]);
+    std::size_t arcs = 0;
+    if constexpr(Parallel) {
+      std::vector<std::vector<double> > h(D);
+      std::size_t axis_arcs[D] = {};
+      for_each_index_in_parallel(D, [&](std::size_t k) {
+        h[k] = axis_sizes(int(k));
+        axis_arcs[k] = grade_sizes_exactly(graph, rate, frozen, h[k], seeds);
+      });
+      for(int k = 0; k < D; ++k) {
+        write_axis(k, h[k]);
+        arcs += axis_arcs[k];
+      }
+    } else {
+      for(int k = 0; k < D; ++k) { // one axis's sizes in memory at a time
+        std::vector<double> h = axis_sizes(k);
+        arcs += grade_sizes_exactly(graph, rate, frozen, h, seeds);
+        write_axis(k, h);
+      }
     }
-    std::size_t visits = 0;
-    for(int k = 0; k < D; ++k)
-      visits += arcs[k] / 2;
-    return visits;
+    return arcs / 2;
   } else {
     (void)graph, (void)kernel, (void)rate, (void)frozen, (void)seeds, (void)change_tolerance, (void)values;
     return 0;
