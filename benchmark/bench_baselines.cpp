@@ -32,6 +32,7 @@
 #include <CGAL/Mesh_gradation.h>
 #include <CGAL/Mesh_gradation/internal/Graph_snapshot.h>
 #include <CGAL/Mesh_gradation/internal/exact_size_gradation.h>
+#include <CGAL/Mesh_gradation/internal/per_axis_gradation.h>
 #include <CGAL/Mesh_gradation/internal/worklist_gradation.h>
 
 #include <boost/property_map/property_map.hpp>
@@ -228,10 +229,22 @@ void bench_cube(int n, const Options& o)
     } else {
       // A diagonal field: the call grades it exactly, axis by axis (3 visits
       // per edge); the traversal reaches the same field within its tolerances.
+      // Timed also on the prebuilt snapshot, like the baselines.
       check(report.edge_visits == 3 * m, "tensor: the call grades the diagonal field axis by axis");
       check(call_vs_traversal < 1e-5, "tensor: the call's exact field is the traversal's, to 1e-5");
-      std::printf("diagonal field, n = %d, gamma0 = %g: call (axis by axis) against traversal, largest relative "
-                  "difference %.1e\n", n, gamma0, call_vs_traversal);
+      std::vector<Metric> axes;
+      const Timing t_axes = time_runs(o.runs, snap_input, axes, [&](std::vector<Metric>& v) {
+        MG::internal::grade_per_axis<false>(g, MG::Eigen_metric_kernel<double, 3>(),
+                                            MG::internal::Uniform_growth_rate{beta}, none, none,
+                                            settings.change_tolerance, v);
+      });
+      double axes_vs_call = 0;
+      for(std::size_t i = 0; i < nv; ++i)
+        axes_vs_call = (std::max)(axes_vs_call, relative_difference(field[snapshot.vertices[i]], axes[i]));
+      check(axes_vs_call == 0, "tensor: axis by axis on the snapshot gives the call's values");
+      std::printf("diagonal field, n = %d, gamma0 = %g: axis by axis on the snapshot %s ms, (i) / that %s; "
+                  "call against traversal, largest relative difference %.1e\n",
+                  n, gamma0, t_axes.str().c_str(), ratio(t_fifo.median, t_axes.median).c_str(), call_vs_traversal);
     }
     const double d_fifo = max_difference(fifo, package), d_jacobi = max_difference(jacobi, package);
     char row[1024];
