@@ -13,9 +13,10 @@
 // settled once. The queue order then does not matter, and d Dijkstra runs do
 // what the first-in-first-out worklist does in many passes (11 visits per
 // edge on the million-vertex cube of the seed's example 1, whose slab crosses
-// the fastest-varying vertex number). The result is the §6 oracle itself:
-// exact to rounding, with no change tolerance and no snapping of nearly equal
-// sizes (the worklist reaches it within those tolerances).
+// the fastest-varying vertex number). The result is the §6 oracle itself,
+// exact to rounding: no snapping of nearly equal sizes, and only the law's
+// change tolerance (a drop of at most 1e-12, relative, is not written). The
+// worklist reaches the same field within its tolerances.
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_PER_AXIS_GRADATION_H
 #define CGAL_MESH_GRADATION_INTERNAL_PER_AXIS_GRADATION_H
