@@ -133,7 +133,9 @@ public:
   /// leaves the metrics diagonal. The field's fixed point is then unique, and
   /// `grade_metric_field()` computes it exactly, axis by axis, when every input metric is
   /// diagonal and the kernel reads diagonals (user manual, section \ref MGDiagonal). A law
-  /// without this member, or that returns `false`, always goes through the traversal.
+  /// without this member, or that returns `false`, always goes through the traversal. The
+  /// per-axis grading does not call `operator()`: a law derived from one that declares this
+  /// member, and that changes `operator()`, must declare it again.
   bool grades_diagonal_metrics_per_axis() const;
 
   /// @}
