@@ -271,6 +271,14 @@ TEST_CASE("diagonal fields are graded axis by axis: the scalar Dijkstra bit for 
   const auto again = MG::grade_metric_field(ig.g, vector_map(M, ig.g), np);
   CHECK(again.modified_vertices == 0 && again.edge_visits == 3 * again.number_of_edges);
 
+  // Only the law's own class declares the per-axis rule: a derived law (which
+  // might change operator()) is not bypassed; the physical-space law declares it.
+  static_assert(MG::internal::Law_declares_per_axis<MG::Seed_gradation_law<K3> >::value &&
+                  !MG::internal::Law_declares_per_axis<Worklist_seed_law>::value &&
+                  MG::internal::Law_declares_per_axis<MG::Physical_space_gradation_law<K3> >::value &&
+                  !MG::internal::Law_declares_per_axis<MG::Metric_space_gradation_law<K3> >::value,
+                "which laws declare the per-axis rule");
+
   // The worklist reaches the same field within its tolerances (snapping at
   // tau = 1e-6, change tolerance 1e-12), in more visits.
   std::vector<Eigen::Matrix3d> W = input;

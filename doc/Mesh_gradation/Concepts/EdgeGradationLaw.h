@@ -133,9 +133,10 @@ public:
   /// leaves the metrics diagonal. The field's fixed point is then unique, and
   /// `grade_metric_field()` computes it exactly, axis by axis, when every input metric is
   /// diagonal and the kernel reads diagonals (user manual, section \ref MGDiagonal). A law
-  /// without this member, or that returns `false`, always goes through the traversal. The
-  /// per-axis grading does not call `operator()`: a law derived from one that declares this
-  /// member, and that changes `operator()`, must declare it again.
+  /// without this member, or that returns `false`, always goes through the traversal. Only a
+  /// declaration in the law's own class counts, not an inherited one: the per-axis grading does
+  /// not call `operator()`, so a law derived from `Seed_gradation_law` that changes it is never
+  /// bypassed by mistake (and a derived law that keeps the rule declares the member again).
   bool grades_diagonal_metrics_per_axis() const;
 
   /// @}

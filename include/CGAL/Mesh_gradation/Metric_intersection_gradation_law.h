@@ -152,6 +152,11 @@ public:
   explicit Physical_space_gradation_law(const MetricKernel& kernel = MetricKernel())
     : Metric_intersection_gradation_law<MetricKernel>(1, kernel)
   {}
+
+  /// `true`: every principal size grows by \f$ L\beta \f$, so on diagonal metrics the law
+  /// acts axis by axis (section \ref MGDiagonal). Declared again here because a base class's
+  /// declaration does not count for a derived law.
+  bool grades_diagonal_metrics_per_axis() const { return true; }
 };
 
 /// \ingroup PkgMeshGradationLaws

@@ -58,9 +58,9 @@ public:
   /// `true`: on two diagonal metrics the law reduces each diagonal size as the
   /// isotropic law does, in both modes (the frames are the axes, so no
   /// direction turns), and `grade_metric_field()` may grade a diagonal field
-  /// axis by axis (section \ref MGDiagonal). A law derived from this one that changes
-  /// `operator()` must hide this member with one that returns `false` (or says what is true
-  /// of its own rule): the per-axis grading does not call `operator()`.
+  /// axis by axis (section \ref MGDiagonal). A law derived from this one does not inherit
+  /// the declaration: the per-axis grading does not call `operator()`, so a derived law must
+  /// declare the member itself to be graded that way.
   bool grades_diagonal_metrics_per_axis() const { return true; }
 
   /// The classified, snapped spectral form the law works with.

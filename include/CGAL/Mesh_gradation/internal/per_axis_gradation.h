@@ -35,14 +35,16 @@ namespace CGAL {
 namespace Mesh_gradation {
 namespace internal {
 
-/// Whether the law declares `bool grades_diagonal_metrics_per_axis() const`
-/// (optional in `EdgeGradationLaw`).
+/// Whether the law's own class declares `bool grades_diagonal_metrics_per_axis() const`
+/// (optional in `EdgeGradationLaw`). An inherited declaration does not count: the
+/// per-axis grading never calls the law, so a derived law that changes `operator()`
+/// must not be bypassed because its base said yes.
 template <class Law, class = void>
 struct Law_declares_per_axis : std::false_type
 {};
 template <class Law>
-struct Law_declares_per_axis<Law, std::void_t<decltype(std::declval<const Law&>().grades_diagonal_metrics_per_axis())> >
-  : std::true_type
+struct Law_declares_per_axis<Law, std::void_t<decltype(&Law::grades_diagonal_metrics_per_axis)> >
+  : std::is_same<decltype(&Law::grades_diagonal_metrics_per_axis), bool (Law::*)() const>
 {};
 
 /// Whether the kernel has the optional `diagonal_of()` and `diagonal_metric()` of `MetricKernel`.
