@@ -34,17 +34,34 @@ constexpr std::uint32_t no_number = (std::numeric_limits<std::uint32_t>::max)();
 
 /// Numbers keyed by an integer: a direct table when the keys are dense
 /// (indices, possibly with the gaps of removed elements), a hash map otherwise,
-/// so that no key value can cause a huge allocation.
+/// so that no key value can cause a huge allocation. Keys equal to the
+/// numbers (0, 1, 2, ... in order, as Surface_mesh and vecS graphs give) need
+/// no table at all; the pending list only starts at the first key that differs.
 class Integer_numbering
 {
 public:
-  void insert(std::size_t key, std::uint32_t number) { pending_.emplace_back(key, number); }
-  void reserve(std::size_t n) { pending_.reserve(n); }
+  void insert(std::size_t key, std::uint32_t number)
+  {
+    if(identity_ && key == number) {
+      identity_size_ = key + 1; // pending_ stays empty while every key equals its number
+      return;
+    }
+    if(identity_) {
+      identity_ = false;
+      pending_.reserve((std::max)(reserved_, std::size_t(number) + 1));
+      for(std::uint32_t i = 0; i < number; ++i)
+        pending_.emplace_back(i, i);
+    }
+    pending_.emplace_back(key, number);
+  }
+  void reserve(std::size_t n) { reserved_ = n; }
 
   /// Builds the table; returns the number of a vertex whose key repeats an
-  /// earlier one, or no_number.
+  /// earlier one, or no_number. Call once, after the last insert().
   std::uint32_t finish()
   {
+    if(identity_)
+      return no_number; // numbers are distinct, so are the keys
     std::size_t largest = 0;
     for(const auto& kn : pending_)
       largest = (std::max)(largest, kn.first);
@@ -67,6 +84,8 @@ public:
 
   std::uint32_t find(std::size_t key) const
   {
+    if(identity_)
+      return key < identity_size_ ? std::uint32_t(key) : no_number;
     if(dense_)
       return key < table_.size() ? table_[key] : no_number;
     const auto it = sparse_.find(key);
@@ -74,6 +93,9 @@ public:
   }
 
 private:
+  bool identity_ = true;
+  std::size_t identity_size_ = 0;
+  std::size_t reserved_ = 0;
   std::vector<std::pair<std::size_t, std::uint32_t> > pending_;
   bool dense_ = true;
   std::vector<std::uint32_t> table_;

@@ -24,6 +24,7 @@
 #include <iterator>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -45,6 +46,10 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   // Vertices: number, bare point, coordinates.
   typedef std::decay_t<decltype(Geometry::bare_point(gt, get(vpm, *Traits::vertices(g).begin())))>
     Bare_point;
+  // With double coordinates the point is its coordinates, kept in position;
+  // other number types (exact kernels) keep their own points for the lengths.
+  static constexpr bool coordinates_are_the_point =
+    std::is_same<std::decay_t<decltype(std::declval<const Bare_point&>().x())>, double>::value;
   std::vector<Bare_point> points;
   vertex_list.clear();
   graph.position.clear();
@@ -53,7 +58,8 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
     // counting first halves the vertex pass (90 -> 45 ms on a million vertices).
     const auto range = Traits::vertices(g);
     const std::size_t count = std::size_t(std::distance(range.begin(), range.end()));
-    points.reserve(count);
+    if(!coordinates_are_the_point)
+      points.reserve(count);
     vertex_list.reserve(count);
     graph.position.reserve(count);
     numbering.reserve(count);
@@ -74,7 +80,8 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
                                   "vertex_point_map", number, {xyz.begin(), xyz.end()});
     numbering.insert(v, Id(number));
     vertex_list.push_back(v);
-    points.push_back(p);
+    if(!coordinates_are_the_point)
+      points.push_back(p);
     graph.position.push_back(xyz);
   }
   const std::uint32_t duplicate = numbering.finish();
@@ -90,10 +97,15 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   }
   const std::size_t n = vertex_list.size();
 
-  // Edges, as pairs of numbers; loops dropped. (Volume meshes have about 7
-  // edges per vertex; reserving address space only costs what is touched.)
+  // Edges, as pairs of numbers, and the degrees; loops dropped. (Volume
+  // meshes have about 7 edges per vertex; reserving address space only costs
+  // what is touched.) On a million vertices the snapshot is bound by memory
+  // traffic and first-touch page faults, not arithmetic, so every array below
+  // is written once and no scratch array is kept that can be avoided.
   std::vector<std::pair<Id, Id> > pairs;
   pairs.reserve(8 * n);
+  std::vector<std::size_t>& row = graph.row_begin;
+  row.assign(n + 1, 0);
   Traits::for_each_edge(g, [&](const auto& a, const auto& b) {
     const Id u = numbering.find(a), v = numbering.find(b);
     if(u == no_number || v == no_number)
@@ -101,57 +113,62 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
                                   ": an edge has an end that is not among the graph's vertices"
                                   " (or the vertex_index_map is inconsistent)",
                                 "graph");
-    if(u != v)
+    if(u != v) {
       pairs.emplace_back(u, v);
+      ++row[u + 1];
+      ++row[v + 1];
+    }
   });
 
-  // Compressed rows: count, place, sort each row, drop repeated neighbours.
-  std::vector<std::size_t> row(n + 1, 0);
-  for(const auto& e : pairs) {
-    ++row[e.first + 1];
-    ++row[e.second + 1];
-  }
+  // Compressed rows: row[u + 1] is first the end of row u, and each placed
+  // arc moves it down, so that it ends as the row's beginning, row[u]. Placing
+  // the edges last to first keeps them in enumeration order within each row:
+  // meshes enumerate edges nearly sorted, and sorting a sorted row is free.
   for(std::size_t i = 0; i < n; ++i)
     row[i + 1] += row[i];
   std::vector<Id> target(row[n]);
-  {
-    std::vector<std::size_t> fill(row.begin(), row.end() - 1);
-    for(const auto& e : pairs) {
-      target[fill[e.first]++] = e.second;
-      target[fill[e.second]++] = e.first;
-    }
+  for(auto e = pairs.rbegin(); e != pairs.rend(); ++e) {
+    target[--row[e->second + 1]] = e->first;
+    target[--row[e->first + 1]] = e->second;
   }
   std::vector<std::pair<Id, Id> >().swap(pairs);
+  // Now row[u + 1] is where row u begins: shift down by one.
+  std::copy(row.begin() + 1, row.end(), row.begin());
+  row[n] = target.size();
 
-  graph.row_begin.assign(n + 1, 0);
-  std::size_t out = 0;
+  // Each row sorted and deduplicated, then its lengths, while the row is in
+  // cache. Both arcs of an edge get the length computed from (smaller number,
+  // larger number), so they are equal bit for bit; computing it twice is
+  // cheaper than writing it to the other row, a cache miss per edge. Rows only
+  // move down, so row[] becomes the final offsets in place.
+  graph.arc_length.clear();
+  graph.arc_length.reserve(target.size()); // written once, not zeroed first
+  std::size_t out = 0, begin = row[0];
   for(std::size_t u = 0; u < n; ++u) {
-    auto first = target.begin() + std::ptrdiff_t(row[u]);
-    auto last = target.begin() + std::ptrdiff_t(row[u + 1]);
+    const std::size_t end = row[u + 1];
+    const auto first = target.begin() + std::ptrdiff_t(begin);
+    auto last = target.begin() + std::ptrdiff_t(end);
     std::sort(first, last);
     last = std::unique(first, last);
-    for(auto it = first; it != last; ++it)
-      target[out++] = *it;
-    graph.row_begin[u + 1] = out;
+    for(auto it = first; it != last; ++it, ++out) {
+      const Id v = *it;
+      target[out] = v;
+      const std::size_t first_end = (std::min)(std::size_t(v), u);
+      const std::size_t second_end = (std::max)(std::size_t(v), u);
+      if constexpr(coordinates_are_the_point)
+        graph.arc_length.push_back(
+          Geometry::length(gt, Geometry::point(gt, graph.position[first_end]),
+                           Geometry::point(gt, graph.position[second_end])));
+      else
+        graph.arc_length.push_back(Geometry::length(gt, points[first_end], points[second_end]));
+    }
+    row[u + 1] = out;
+    begin = end;
   }
   target.resize(out);
   target.shrink_to_fit();
+  graph.arc_length.shrink_to_fit();
   graph.arc_target = std::move(target);
-
-  // One length per edge, stored on both arcs: rows are sorted, so for v > u
-  // the arc v -> u is the next unfilled lower arc of row v as u increases.
-  graph.arc_length.resize(out);
-  std::vector<std::size_t> lower_cursor(graph.row_begin.begin(), graph.row_begin.end() - 1);
-  for(std::size_t u = 0; u < n; ++u)
-    for(std::size_t a = graph.row_begin[u]; a < graph.row_begin[u + 1]; ++a) {
-      const Id v = graph.arc_target[a];
-      if(v > u) {
-        const double L = Geometry::length(gt, points[u], points[v]);
-        graph.arc_length[a] = L;
-        CGAL_assertion(graph.arc_target[lower_cursor[v]] == u);
-        graph.arc_length[lower_cursor[v]++] = L;
-      }
-    }
 }
 
 } // namespace internal

@@ -49,6 +49,11 @@ struct Metric_geometry<2>
   {
     return {CGAL::to_double(p.x()), CGAL::to_double(p.y())};
   }
+  template <class GT>
+  static auto point(const GT& gt, const std::array<double, 2>& c)
+  {
+    return gt.construct_point_2_object()(c[0], c[1]);
+  }
 };
 
 template <>
@@ -65,6 +70,11 @@ struct Metric_geometry<3>
   static std::array<double, 3> coordinates(const Q& p)
   {
     return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+  }
+  template <class GT>
+  static auto point(const GT& gt, const std::array<double, 3>& c)
+  {
+    return gt.construct_point_3_object()(c[0], c[1], c[2]);
   }
 };
 
