@@ -234,9 +234,14 @@ void bench_cube(int n, const Options& o)
       check(call_vs_traversal < 1e-5, "tensor: the call's exact field is the traversal's, to 1e-5");
       std::vector<Metric> axes;
       const Timing t_axes = time_runs(o.runs, snap_input, axes, [&](std::vector<Metric>& v) {
-        MG::internal::grade_per_axis<false>(g, MG::Eigen_metric_kernel<double, 3>(),
-                                            MG::internal::Uniform_growth_rate{beta}, none, none,
-                                            settings.change_tolerance, v);
+        const MG::Eigen_metric_kernel<double, 3> kernel;
+        MG::internal::Axis_sizes<3> sizes;
+        sizes.reserve(v.size());
+        for(const Metric& M : v)
+          sizes.push_back(kernel, M);
+        MG::internal::grade_per_axis<false>(g, MG::internal::Uniform_growth_rate{beta}, none, none, sizes);
+        for(std::size_t i = 0; i < v.size(); ++i)
+          v[i] = sizes.graded_metric(kernel, v[i], i, settings.change_tolerance);
       });
       double axes_vs_call = 0;
       for(std::size_t i = 0; i < nv; ++i)

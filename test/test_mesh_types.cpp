@@ -109,6 +109,7 @@ void check_against_reference(const Graph& g, const std::vector<Descriptor>& vert
   CHECK(r.converged);
   CHECK(r.number_of_vertices == expected_vertices);
   CHECK(r.number_of_vertices == vertices.size());
+  CHECK(r.number_of_edges == edges.size()); // each edge once, whatever the traits report
   std::size_t modified = 0, mismatches = 0;
   for(const Descriptor& v : vertices) {
     if(std::abs(h[v] - expected.at(v)) > 1e-12 * expected.at(v))

@@ -302,6 +302,17 @@ TEST_CASE("diagonal fields are graded axis by axis: the scalar Dijkstra bit for 
   std::vector<Eigen::Matrix3d> C = input;
   const auto c = MG::grade_metric_field(ig.g, vector_map(C, ig.g), np.maximum_edge_visits(3 * r.number_of_edges - 1));
   CHECK(c.edge_visits <= 3 * r.number_of_edges - 1);
+
+  // Diagonal up to the last vertex: the reading switches to full tensors there
+  // (reading the others again) and the worklist runs, bit for bit as when it
+  // is forced from the start.
+  std::vector<Eigen::Matrix3d> late = input;
+  late.back()(0, 1) = late.back()(1, 0) = 0.1 * std::sqrt(late.back()(0, 0) * late.back()(1, 1));
+  std::vector<Eigen::Matrix3d> forced = late;
+  const auto l = MG::grade_metric_field(ig.g, vector_map(late, ig.g), np);
+  const auto f = MG::grade_metric_field(ig.g, vector_map(forced, ig.g), np.gradation_law(Worklist_seed_law()));
+  CHECK(l.converged && l.edge_visits == f.edge_visits && l.edge_visits != 3 * l.number_of_edges);
+  CHECK(late == forced && l.modified_vertices == f.modified_vertices && l.modified_vertices > 300);
 }
 
 TEST_CASE("rotation equivariance, idempotence, never coarser on random ellipsoids (3D)")

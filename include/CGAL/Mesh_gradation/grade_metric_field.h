@@ -275,24 +275,45 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
   const std::size_t m = snapshot.graph.number_of_edges();
   visitor.on_started(n, m);
 
-  // Read and check every tensor before anything is written.
+  const std::size_t default_cap = (std::max)(std::size_t(1000000), 1000 * m);
+  const std::size_t cap = choose_parameter(get_parameter(np, internal_np::maximum_edge_visits), default_cap);
+
+  // Read and check every tensor before anything is written. A diagonal field
+  // has a unique fixed point, found exactly axis by axis (section MGDiagonal),
+  // and only its d sizes per vertex are kept; it needs d visits per edge, so a
+  // smaller cap keeps the worklist, which stops at the cap. The first tensor
+  // that is not diagonal switches to full tensors: the vertices before it are
+  // read again (nothing has been written).
   if(validate)
     internal::check_keys_present(snapshot, metrics, "metrics", function_name);
+  const auto symmetric = [](const Metric& M) { return M == M.transpose() ? M : Kernel::symmetrized(M); };
+  bool per_axis = cap >= std::size_t(D) * m && internal::law_grades_per_axis(kernel, law);
+  internal::Axis_sizes<D> axes;
   std::vector<Metric> values;
-  values.reserve(n);
+  if(per_axis)
+    axes.reserve(n);
+  else
+    values.reserve(n);
   for(std::size_t i = 0; i < n; ++i) {
     const Metric M = get(metrics, snapshot.vertices[i]);
-    if(!validate) {
-      values.push_back(M == M.transpose() ? M : Kernel::symmetrized(M));
-      continue;
+    if(validate) {
+      const std::string problem = kernel.check(M);
+      if(!problem.empty())
+        throw Invalid_input_error(std::string(function_name) + ": the metric of " +
+                                    internal::describe_vertex(i, snapshot.graph.position[i]) + " " + problem,
+                                  "metrics", i,
+                                  {snapshot.graph.position[i].begin(), snapshot.graph.position[i].end()});
     }
-    const std::string problem = kernel.check(M);
-    if(!problem.empty())
-      throw Invalid_input_error(std::string(function_name) + ": the metric of " +
-                                  internal::describe_vertex(i, snapshot.graph.position[i]) + " " + problem,
-                                "metrics", i,
-                                {snapshot.graph.position[i].begin(), snapshot.graph.position[i].end()});
-    values.push_back(M == M.transpose() ? M : Kernel::symmetrized(M));
+    if(per_axis) {
+      if(axes.push_back(kernel, symmetric(M)))
+        continue;
+      per_axis = false;
+      axes = internal::Axis_sizes<D>();
+      values.reserve(n);
+      for(std::size_t j = 0; j < i; ++j)
+        values.push_back(symmetric(get(metrics, snapshot.vertices[j])));
+    }
+    values.push_back(symmetric(M));
   }
   const std::vector<unsigned char> frozen = internal::frozen_flags(snapshot, np, function_name);
   const std::vector<unsigned char> changed = internal::changed_flags(snapshot, np, function_name);
@@ -304,13 +325,6 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
     log_ratio = internal::checked_vertex_log_ratios(
       snapshot, get_parameter(np, internal_np::vertex_gradation_ratio), function_name, validate);
 
-  const std::size_t default_cap = (std::max)(std::size_t(1000000), 1000 * m);
-  const std::size_t cap = choose_parameter(get_parameter(np, internal_np::maximum_edge_visits), default_cap);
-
-  // A diagonal field has a unique fixed point, found exactly axis by axis
-  // (section MGDiagonal); it needs d visits per edge, so a smaller cap keeps
-  // the worklist, which stops at the cap.
-  const bool per_axis = cap >= std::size_t(D) * m && internal::can_grade_per_axis(kernel, law, values);
   const internal::Edge_table edges = per_axis ? internal::Edge_table() : internal::make_edge_table(snapshot.graph);
   const auto progress = [&](std::size_t visits, std::size_t queued) { visitor.on_progress(visits, queued); };
   const auto grade = [&](const auto& rate) {
@@ -318,8 +332,7 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
       std::vector<unsigned char> seeds = changed;
       internal::add_neighbours(snapshot.graph, seeds);
       internal::Worklist_result exact;
-      exact.edge_visits = internal::grade_per_axis<parallel>(snapshot.graph, kernel, rate, frozen, seeds,
-                                                               settings.change_tolerance, values);
+      exact.edge_visits = internal::grade_per_axis<parallel>(snapshot.graph, rate, frozen, seeds, axes);
       visitor.on_progress(exact.edge_visits, 0);
       return exact;
     }
@@ -343,22 +356,32 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
   // untouched. (Fuzzing once reached it with an indefinite input that the
   // double eigen-solver called positive; check() now decides such tensors in
   // long double. Sizes spanning more than about 1e19 on one edge can still.)
-  for(std::size_t i = 0; i < n; ++i)
-    if(!values[i].allFinite())
-      throw Invalid_input_error(std::string(function_name) + ": the graded metric of " +
-                                  internal::describe_vertex(i, snapshot.graph.position[i]) +
-                                  " is not finite: the tensor algebra failed on the sizes around it (too many orders"
-                                  " of magnitude apart); nothing was written",
-                                "metrics", i, {snapshot.graph.position[i].begin(), snapshot.graph.position[i].end()});
+  const std::size_t non_finite = [&] {
+    if(per_axis)
+      return axes.first_non_finite();
+    for(std::size_t i = 0; i < n; ++i)
+      if(!values[i].allFinite())
+        return i;
+    return axes.none;
+  }();
+  if(non_finite != axes.none) {
+    const auto& p = snapshot.graph.position[non_finite];
+    throw Invalid_input_error(std::string(function_name) + ": the graded metric of " +
+                                internal::describe_vertex(non_finite, p) +
+                                " is not finite: the tensor algebra failed on the sizes around it (too many orders"
+                                " of magnitude apart); nothing was written",
+                              "metrics", non_finite, {p.begin(), p.end()});
+  }
   // Commit: only now is the caller's map written, and only where a tensor
   // changed. The input is read again rather than kept (72 bytes per vertex):
   // nothing has been written yet.
   for(std::size_t i = 0; i < n; ++i) {
-    const Metric read = get(metrics, snapshot.vertices[i]);
-    const Metric input = read == read.transpose() ? read : Kernel::symmetrized(read);
-    if(values[i] != input) {
-      put(metrics, snapshot.vertices[i], values[i]);
-      visitor.on_vertex_modified(snapshot.vertices[i], input, values[i]);
+    const Metric input = symmetric(get(metrics, snapshot.vertices[i]));
+    const Metric graded =
+      per_axis ? axes.graded_metric(kernel, input, i, settings.change_tolerance) : values[i];
+    if(graded != input) {
+      put(metrics, snapshot.vertices[i], graded);
+      visitor.on_vertex_modified(snapshot.vertices[i], input, graded);
       ++report.modified_vertices;
     }
   }

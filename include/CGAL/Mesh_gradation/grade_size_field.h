@@ -206,7 +206,6 @@ Gradation_report grade_size_field(const Graph& g, SizeMap sizes,
                                 "sizes", i,
                                 {snapshot.graph.position[i].begin(), snapshot.graph.position[i].end()});
   }
-  const std::vector<double> input = h;
   const std::vector<unsigned char> frozen = internal::frozen_flags(snapshot, np, function_name);
   std::vector<unsigned char> seeds = internal::changed_flags(snapshot, np, function_name);
   internal::add_neighbours(snapshot.graph, seeds);
@@ -241,13 +240,17 @@ Gradation_report grade_size_field(const Graph& g, SizeMap sizes,
     report.edge_visits = grade(internal::Uniform_growth_rate{std::log(gamma0)});
   }
 
-  // Commit: only now is the caller's map written, and only where a size changed.
-  for(std::size_t i = 0; i < n; ++i)
-    if(h[i] != input[i]) {
+  // Commit: only now is the caller's map written, and only where a size
+  // changed. The input is read again rather than kept (8 bytes per vertex):
+  // nothing has been written yet.
+  for(std::size_t i = 0; i < n; ++i) {
+    const double input = CGAL::to_double(get(sizes, snapshot.vertices[i]));
+    if(h[i] != input) {
       put(sizes, snapshot.vertices[i], Size(h[i]));
-      visitor.on_vertex_modified(snapshot.vertices[i], input[i], h[i]);
+      visitor.on_vertex_modified(snapshot.vertices[i], input, h[i]);
       ++report.modified_vertices;
     }
+  }
   visitor.on_progress(report.edge_visits, 0);
   visitor.on_finished(report);
   return report;

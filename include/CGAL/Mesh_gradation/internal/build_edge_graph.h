@@ -136,13 +136,11 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   std::copy(row.begin() + 1, row.end(), row.begin());
   row[n] = target.size();
 
-  // Each row sorted and deduplicated, then its lengths, while the row is in
-  // cache. Both arcs of an edge get the length computed from (smaller number,
-  // larger number), so they are equal bit for bit; computing it twice is
-  // cheaper than writing it to the other row, a cache miss per edge. Rows only
-  // move down, so row[] becomes the final offsets in place.
-  graph.arc_length.clear();
-  graph.arc_length.reserve(target.size()); // written once, not zeroed first
+  // Each row sorted and deduplicated. Rows only move down, so row[] becomes
+  // the final offsets in place. (Computing the lengths in this same pass is
+  // 20 ms faster on a million vertices without repeated edges, but their
+  // array must then be sized before deduplication: 80 MiB more at the peak
+  // on a million-point Delaunay triangulation, whose edges come 1.6 times.)
   std::size_t out = 0, begin = row[0];
   for(std::size_t u = 0; u < n; ++u) {
     const std::size_t end = row[u + 1];
@@ -150,25 +148,29 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
     auto last = target.begin() + std::ptrdiff_t(end);
     std::sort(first, last);
     last = std::unique(first, last);
-    for(auto it = first; it != last; ++it, ++out) {
-      const Id v = *it;
-      target[out] = v;
-      const std::size_t first_end = (std::min)(std::size_t(v), u);
-      const std::size_t second_end = (std::max)(std::size_t(v), u);
-      if constexpr(coordinates_are_the_point)
-        graph.arc_length.push_back(
-          Geometry::length(gt, Geometry::point(gt, graph.position[first_end]),
-                           Geometry::point(gt, graph.position[second_end])));
-      else
-        graph.arc_length.push_back(Geometry::length(gt, points[first_end], points[second_end]));
-    }
+    out = std::size_t(std::copy(first, last, target.begin() + std::ptrdiff_t(out)) - target.begin());
     row[u + 1] = out;
     begin = end;
   }
   target.resize(out);
   target.shrink_to_fit();
-  graph.arc_length.shrink_to_fit();
   graph.arc_target = std::move(target);
+
+  // The lengths, row by row. Both arcs of an edge get the length computed from
+  // (smaller number, larger number), so they are equal bit for bit; computing
+  // it twice is cheaper than writing it to the other row, a cache miss per edge.
+  graph.arc_length.clear();
+  graph.arc_length.reserve(out); // written once, not zeroed first
+  for(std::size_t u = 0; u < n; ++u)
+    for(std::size_t a = row[u]; a < row[u + 1]; ++a) {
+      const std::size_t v = graph.arc_target[a];
+      const std::size_t first_end = (std::min)(u, v), second_end = (std::max)(u, v);
+      if constexpr(coordinates_are_the_point)
+        graph.arc_length.push_back(Geometry::length(gt, Geometry::point(gt, graph.position[first_end]),
+                                                    Geometry::point(gt, graph.position[second_end])));
+      else
+        graph.arc_length.push_back(Geometry::length(gt, points[first_end], points[second_end]));
+    }
 }
 
 } // namespace internal

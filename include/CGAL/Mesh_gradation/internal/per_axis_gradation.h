@@ -16,7 +16,8 @@
 // the fastest-varying vertex number). The result is the §6 oracle itself,
 // exact to rounding: no snapping of nearly equal sizes, and only the law's
 // change tolerance (a drop of at most 1e-12, relative, is not written). The
-// worklist reaches the same field within its tolerances.
+// worklist reaches the same field within its tolerances. The field is held as
+// its d sizes per vertex (Axis_sizes), not as d x d tensors.
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_PER_AXIS_GRADATION_H
 #define CGAL_MESH_GRADATION_INTERNAL_PER_AXIS_GRADATION_H
@@ -25,6 +26,7 @@
 #include <CGAL/Mesh_gradation/internal/exact_size_gradation.h>
 #include <CGAL/Mesh_gradation/internal/parallel_gradation.h>
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <type_traits>
@@ -59,96 +61,114 @@ struct Kernel_reads_diagonals<
                         std::declval<const typename Kernel::Vector&>()))> > : std::true_type
 {};
 
-/// True if the field can be graded axis by axis: the law says it acts on
-/// diagonal metrics per axis, the kernel reads diagonals in double, and every
-/// value is diagonal with finite positive entries.
-template <class Kernel, class Law, class Metric>
-bool can_grade_per_axis(const Kernel& kernel, const Law& law, const std::vector<Metric>& values)
+/// True if the law says it acts on diagonal metrics axis by axis and the
+/// kernel reads diagonals in double: a field whose tensors are all diagonal,
+/// with finite positive entries, can then be graded axis by axis.
+template <class Kernel, class Law>
+bool law_grades_per_axis(const Kernel&, const Law& law)
 {
   if constexpr(Law_declares_per_axis<Law>::value && Kernel_reads_diagonals<Kernel>::value &&
-               std::is_same<typename Kernel::FT, double>::value) {
-    if(!law.grades_diagonal_metrics_per_axis())
-      return false;
-    typename Kernel::Vector lambda;
-    for(const Metric& M : values) {
-      if(!kernel.diagonal_of(M, lambda))
-        return false;
-      for(int k = 0; k < Kernel::dimension; ++k)
-        if(!(lambda[k] > 0) || !std::isfinite(lambda[k]))
-          return false;
-    }
-    return true;
-  } else {
-    (void)kernel;
+               std::is_same<typename Kernel::FT, double>::value)
+    return law.grades_diagonal_metrics_per_axis();
+  else {
     (void)law;
-    (void)values;
     return false;
   }
 }
 
-/// Grades a diagonal field (can_grade_per_axis() true) in place: on each axis,
-/// the sizes 1 / sqrt(M_kk) by the exact Dijkstra, from `seeds` (empty: every
-/// vertex). Only the entries whose size dropped by more than `change_tolerance`
-/// (relative) are rewritten, as 1 / h^2. Sequentially, one axis's sizes are in
-/// memory at a time; with `Parallel`, the axes run at the same time and are
-/// written afterwards (each one alone is deterministic: the same result).
+/// A diagonal field as the sizes along each axis, size[k][i] = 1 / sqrt(M_kk)
+/// of vertex i: d doubles per vertex, where the tensors take d^2.
+template <int D>
+struct Axis_sizes
+{
+  std::array<std::vector<double>, D> size;
+
+  void reserve(std::size_t n)
+  {
+    for(auto& s : size)
+      s.reserve(n);
+  }
+
+  /// Appends the sizes of `M` if it is diagonal with finite positive entries;
+  /// false (and nothing appended) otherwise.
+  template <class Kernel, class Metric>
+  bool push_back(const Kernel& kernel, const Metric& M)
+  {
+    if constexpr(Kernel_reads_diagonals<Kernel>::value) {
+      typename Kernel::Vector lambda;
+      if(!kernel.diagonal_of(M, lambda))
+        return false;
+      for(int k = 0; k < D; ++k)
+        if(!(lambda[k] > 0) || !std::isfinite(lambda[k]))
+          return false;
+      for(int k = 0; k < D; ++k)
+        size[k].push_back(1. / std::sqrt(lambda[k]));
+      return true;
+    } else {
+      (void)kernel, (void)M;
+      return false;
+    }
+  }
+
+  /// The first vertex whose graded metric would not be finite, or none.
+  std::size_t first_non_finite() const
+  {
+    for(std::size_t i = 0; i < size[0].size(); ++i)
+      for(int k = 0; k < D; ++k)
+        if(!std::isfinite(1. / (size[k][i] * size[k][i])))
+          return i;
+    return none;
+  }
+
+  /// The graded metric of vertex i, whose input metric is `input`: an entry is
+  /// rewritten, as 1 / h^2, only where the size dropped by more than
+  /// `change_tolerance` (relative), as the law's own test does. Without it,
+  /// the rounding of 1 / sqrt(1 / h^2) would let a second grading move sizes
+  /// by an ulp, and grading would not be idempotent.
+  template <class Kernel, class Metric>
+  Metric graded_metric(const Kernel& kernel, const Metric& input, std::size_t i, double change_tolerance) const
+  {
+    if constexpr(Kernel_reads_diagonals<Kernel>::value) {
+      typename Kernel::Vector lambda;
+      kernel.diagonal_of(input, lambda);
+      for(int k = 0; k < D; ++k) {
+        const double before = 1. / std::sqrt(lambda[k]), h = size[k][i];
+        if(before - h > change_tolerance * before)
+          lambda[k] = 1. / (h * h);
+      }
+      return kernel.diagonal_metric(lambda);
+    } else {
+      (void)kernel, (void)i, (void)change_tolerance;
+      return input; // never called: push_back() accepted no vertex
+    }
+  }
+
+  static constexpr std::size_t none = std::size_t(-1);
+};
+
+/// Grades a diagonal field in place: on each axis, the sizes by the exact
+/// Dijkstra, from `seeds` (empty: every vertex). With `Parallel`, the axes run
+/// at the same time (each one alone is deterministic: the same result).
 /// Returns the edge visits: one per two arcs examined, so a full grading
 /// visits each edge d times (once per axis).
-template <bool Parallel, class Kernel, int D, class GrowthRate, class Metric>
-std::size_t grade_per_axis(const Edge_graph<D>& graph, const Kernel& kernel, const GrowthRate& rate,
+template <bool Parallel, int D, class GrowthRate>
+std::size_t grade_per_axis(const Edge_graph<D>& graph, const GrowthRate& rate,
                            const std::vector<unsigned char>& frozen, const std::vector<unsigned char>& seeds,
-                           double change_tolerance, std::vector<Metric>& values)
+                           Axis_sizes<D>& field)
 {
-  if constexpr(Kernel_reads_diagonals<Kernel>::value) {
-    typedef typename Kernel::Vector Vector;
-    const std::size_t n = values.size();
-    const auto axis_sizes = [&](int k) {
-      std::vector<double> h(n);
-      Vector lambda;
-      for(std::size_t i = 0; i < n; ++i) {
-        kernel.diagonal_of(values[i], lambda);
-        h[i] = 1. / std::sqrt(lambda[k]);
-      }
-      return h;
-    };
-    // As the law's own test: a drop of at most the change tolerance is not
-    // applied. Without it, the rounding of 1 / sqrt(1 / h^2) would let a
-    // second grading move sizes by an ulp, and grading would not be idempotent.
-    const auto write_axis = [&](int k, const std::vector<double>& h) {
-      Vector lambda;
-      for(std::size_t i = 0; i < n; ++i) {
-        kernel.diagonal_of(values[i], lambda);
-        const double before = 1. / std::sqrt(lambda[k]);
-        if(before - h[i] > change_tolerance * before) {
-          lambda[k] = 1. / (h[i] * h[i]);
-          values[i] = kernel.diagonal_metric(lambda);
-        }
-      }
-    };
-    std::size_t arcs = 0;
-    if constexpr(Parallel) {
-      std::vector<std::vector<double> > h(D);
-      std::size_t axis_arcs[D] = {};
-      for_each_index_in_parallel(D, [&](std::size_t k) {
-        h[k] = axis_sizes(int(k));
-        axis_arcs[k] = grade_sizes_exactly(graph, rate, frozen, h[k], seeds);
-      });
-      for(int k = 0; k < D; ++k) {
-        write_axis(k, h[k]);
-        arcs += axis_arcs[k];
-      }
-    } else {
-      for(int k = 0; k < D; ++k) { // one axis's sizes in memory at a time
-        std::vector<double> h = axis_sizes(k);
-        arcs += grade_sizes_exactly(graph, rate, frozen, h, seeds);
-        write_axis(k, h);
-      }
-    }
-    return arcs / 2;
-  } else {
-    (void)graph, (void)kernel, (void)rate, (void)frozen, (void)seeds, (void)change_tolerance, (void)values;
-    return 0;
-  }
+  std::array<std::size_t, D> arcs{};
+  const auto grade_axis = [&](std::size_t k) {
+    arcs[k] = grade_sizes_exactly(graph, rate, frozen, field.size[k], seeds);
+  };
+  if constexpr(Parallel)
+    for_each_index_in_parallel(D, grade_axis);
+  else
+    for(std::size_t k = 0; k < D; ++k)
+      grade_axis(k);
+  std::size_t total = 0;
+  for(const std::size_t a : arcs)
+    total += a;
+  return total / 2;
 }
 
 } // namespace internal
