@@ -145,15 +145,21 @@ public:
     const std::uintptr_t a = reinterpret_cast<std::uintptr_t>(element);
     if(last_ < runs_.size() && contains(runs_[last_], a))
       return number_in(runs_[last_], a);
-    auto it = std::upper_bound(runs_.begin(), runs_.end(), a,
-                               [](std::uintptr_t x, const Run& r) { return x < r.first_address; });
-    if(it == runs_.begin())
+    if(runs_.empty())
       return no_number;
-    --it;
-    if(!contains(*it, a))
+    // The last run starting at or before a: a branchless binary search (the
+    // lookups of a cell scan come in no order, and a branchy one mispredicts
+    // at every level).
+    std::size_t first = 0, count = runs_.size();
+    while(count > 1) {
+      const std::size_t half = count / 2;
+      first = runs_[first + half].first_address <= a ? first + half : first;
+      count -= half;
+    }
+    if(!contains(runs_[first], a))
       return no_number;
-    last_ = std::size_t(it - runs_.begin());
-    return number_in(*it, a);
+    last_ = first;
+    return number_in(runs_[first], a);
   }
 
   std::size_t number_of_runs() const { return runs_.size(); }
