@@ -23,6 +23,7 @@
 #include <CGAL/assertions.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -35,7 +36,6 @@ namespace internal {
 struct Edge_table
 {
   std::vector<std::uint32_t> first, second; // first < second
-  std::vector<std::size_t> arc;             // the arc first -> second
   std::vector<std::uint32_t> arc_edge;      // edge of every arc of the Edge_graph
   std::size_t size() const { return first.size(); }
 };
@@ -48,7 +48,6 @@ Edge_table make_edge_table(const Edge_graph<Dimension>& g)
   t.arc_edge.assign(g.number_of_arcs(), 0);
   t.first.reserve(g.number_of_edges());
   t.second.reserve(g.number_of_edges());
-  t.arc.reserve(g.number_of_edges());
   // Rows are sorted: as u increases, the arc v -> u of an edge (u, v), u < v,
   // is the next unfilled lower arc of row v (as for the lengths of the snapshot).
   std::vector<std::size_t> lower_cursor(g.row_begin.begin(), g.row_begin.end() - 1);
@@ -62,7 +61,6 @@ Edge_table make_edge_table(const Edge_graph<Dimension>& g)
         t.arc_edge[lower_cursor[v]++] = e;
         t.first.push_back(std::uint32_t(u));
         t.second.push_back(v);
-        t.arc.push_back(a);
       }
     }
   return t;
@@ -172,9 +170,17 @@ bool run_queue(const Edge_graph<Dimension>& g, const Edge_table& edges, const La
     ++visits;
 
     const std::uint32_t p = edges.first[e], q = edges.second[e];
-    Edge_view<FT, Vector> view{FT(g.arc_length[edges.arc[e]]), FT(rate(p, q)), Vector()};
-    for(int i = 0; i < Dimension; ++i)
-      view.vector[i] = FT(g.position[q][std::size_t(i)] - g.position[p][std::size_t(i)]);
+    // The length from the coordinates, as the snapshot computes it for double
+    // points (the same bits), so that grade_metric_field() can drop the
+    // snapshot's lengths (8 bytes per arc) before the traversal's tables.
+    Edge_view<FT, Vector> view{FT(0), FT(rate(p, q)), Vector()};
+    double squared_length = 0;
+    for(int i = 0; i < Dimension; ++i) {
+      const double d = g.position[p][std::size_t(i)] - g.position[q][std::size_t(i)];
+      squared_length += d * d;
+      view.vector[i] = FT(-d);
+    }
+    view.length = FT(std::sqrt(squared_length));
     const bool p_frozen = !frozen.empty() && frozen[p];
     const bool q_frozen = !frozen.empty() && frozen[q];
     const Vertex_view<Metric, Cache> vp{values[p], cache_of(p), p, p_frozen};
