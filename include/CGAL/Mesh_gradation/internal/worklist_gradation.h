@@ -49,7 +49,7 @@ Edge_table make_edge_table(const Edge_graph<Dimension>& g)
   t.first.reserve(g.number_of_edges());
   t.second.reserve(g.number_of_edges());
   // Rows are sorted: as u increases, the arc v -> u of an edge (u, v), u < v,
-  // is the next unfilled lower arc of row v (as for the lengths of the snapshot).
+  // is the next unfilled lower arc of row v.
   std::vector<std::size_t> lower_cursor(g.row_begin.begin(), g.row_begin.end() - 1);
   for(std::size_t u = 0; u < n; ++u)
     for(std::size_t a = g.row_begin[u]; a < g.row_begin[u + 1]; ++a) {
