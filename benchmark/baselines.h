@@ -73,7 +73,7 @@ struct Edge_list
           arc_edge[a] = std::uint32_t(first.size());
           first.push_back(std::uint32_t(u));
           second.push_back(g.arc_target[a]);
-          length.push_back(g.arc_length[a]);
+          length.push_back(g.length(u, g.arc_target[a]));
         }
     // The reverse arc v -> u (u < v): find v in u's sorted row.
     for(std::size_t v = 0; v < n; ++v)
@@ -246,7 +246,7 @@ Result jacobi_metric(const Edge_graph<D>& g, const Law& law, const Gradation_set
       bool v_changed = false;
       for(std::size_t a = g.row_begin[v]; a < g.row_begin[v + 1]; ++a) {
         const std::uint32_t u = g.arc_target[a];
-        Edge_view<FT, Vector> view{FT(g.arc_length[a]), FT(log_ratio), Vector()};
+        Edge_view<FT, Vector> view{FT(g.length(v, u)), FT(log_ratio), Vector()};
         for(int i = 0; i < D; ++i)
           view.vector[i] = FT(g.position[u][std::size_t(i)] - g.position[v][std::size_t(i)]);
         ++result.edge_visits;
@@ -279,13 +279,18 @@ Result jacobi_size(const Edge_graph<D>& g, double log_ratio, std::vector<double>
   Result result;
   result.converged = false;
   std::vector<double> next(h);
+  // The lengths once, not at every sweep (the snapshot does not store them).
+  std::vector<double> length(g.number_of_arcs());
+  for(std::size_t v = 0; v < n; ++v)
+    for(std::size_t a = g.row_begin[v]; a < g.row_begin[v + 1]; ++a)
+      length[a] = g.length(v, g.arc_target[a]);
   while(result.sweeps < maximum_sweeps) {
     ++result.sweeps;
     std::size_t changed = 0;
     for(std::size_t v = 0; v < n; ++v) {
       double best = h[v];
       for(std::size_t a = g.row_begin[v]; a < g.row_begin[v + 1]; ++a) {
-        const double candidate = h[g.arc_target[a]] + g.arc_length[a] * log_ratio;
+        const double candidate = h[g.arc_target[a]] + length[a] * log_ratio;
         if(candidate < best)
           best = candidate;
       }

@@ -185,7 +185,7 @@ struct Fifo_edge_list
           arc_edge[a] = std::uint32_t(edge_source.size());
           edge_source.push_back(std::uint32_t(u));
           edge_target.push_back(g.arc_target[a]);
-          edge_length.push_back(g.arc_length[a]);
+          edge_length.push_back(g.length(u, g.arc_target[a]));
         }
     // The reverse arc v -> u (u < v) finds u in v's sorted row.
     for(std::size_t v = 0; v < n; ++v)
@@ -344,7 +344,6 @@ void bench_mesh(const std::string& title, const Mesh& mesh, const std::vector<do
   const double snapshot_mib =
     (double(graph.row_begin.capacity()) * sizeof(std::size_t) +
      double(graph.arc_target.capacity()) * sizeof(std::uint32_t) +
-     double(graph.arc_length.capacity()) * sizeof(double) +
      double(graph.position.capacity()) * sizeof(graph.position[0]) +
      double(snapshot.vertices.capacity()) * sizeof(snapshot.vertices[0])) / (1024. * 1024.);
 
@@ -414,7 +413,7 @@ void bench_mesh(const std::string& title, const Mesh& mesh, const std::vector<do
     row.max_bound_excess = 0;
     for(std::size_t u = 0; u < nv; ++u)
       for(std::size_t a = graph.row_begin[u]; a < graph.row_begin[u + 1]; ++a) {
-        const double excess = exact[graph.arc_target[a]] - (exact[u] + graph.arc_length[a] * log_ratio);
+        const double excess = exact[graph.arc_target[a]] - (exact[u] + graph.length(u, graph.arc_target[a]) * log_ratio);
         row.max_bound_excess = (std::max)(row.max_bound_excess, excess / exact[u]);
       }
 

@@ -185,7 +185,8 @@ by axis, by the algorithm of `grade_size_field()` (section \ref MGDiagonal): the
   \cgalParamNEnd
 
   \cgalParamNBegin{geom_traits}
-    \cgalParamDescription{computes the edge lengths and vectors (as for `grade_size_field()`)}
+    \cgalParamDescription{extracts bare points, whose coordinates give the edge lengths and
+      vectors (as for `grade_size_field()`)}
     \cgalParamType{a model of `Kernel`}
     \cgalParamDefault{the kernel of the point type, `CGAL::Kernel_traits<Point>::Kernel`}
   \cgalParamNEnd
@@ -270,7 +271,7 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
   const bool validate = internal::validation_enabled(np);
   if(validate)
     internal::check_point_map_keys(g, np, function_name);
-  Snapshot snapshot(g, np, function_name);
+  const Snapshot snapshot(g, np, function_name);
   const std::size_t n = snapshot.number_of_vertices();
   const std::size_t m = snapshot.graph.number_of_edges();
   visitor.on_started(n, m);
@@ -325,10 +326,6 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
     log_ratio = internal::checked_vertex_log_ratios(
       snapshot, get_parameter(np, internal_np::vertex_gradation_ratio), function_name, validate);
 
-  // The traversal takes each edge's length from the coordinates: the
-  // snapshot's lengths (8 bytes per arc) go before its tables are made.
-  if(!per_axis)
-    std::vector<double>().swap(snapshot.graph.arc_length);
   const internal::Edge_table edges = per_axis ? internal::Edge_table() : internal::make_edge_table(snapshot.graph);
   const auto progress = [&](std::size_t visits, std::size_t queued) { visitor.on_progress(visits, queued); };
   const auto grade = [&](const auto& rate) {

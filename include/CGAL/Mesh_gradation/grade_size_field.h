@@ -131,9 +131,10 @@ on any order (user manual, section \ref MGScalar).
   \cgalParamNEnd
 
   \cgalParamNBegin{geom_traits}
-    \cgalParamDescription{computes the edge lengths, as the square root of
-      `Compute_squared_distance_2` or `_3` converted to `double`, and extracts bare points
-      (`Construct_point_2` or `_3`)}
+    \cgalParamDescription{extracts bare points (`Construct_point_2` or `_3`), whose
+      coordinates converted to `double` give the edge lengths: for `double` coordinates these
+      are the square roots of `Compute_squared_distance_2` or `_3`, bit for bit; with an exact
+      kernel, those of the rounded points}
     \cgalParamType{a model of `Kernel`}
     \cgalParamDefault{the kernel of the point type, `CGAL::Kernel_traits<Point>::Kernel`}
   \cgalParamNEnd

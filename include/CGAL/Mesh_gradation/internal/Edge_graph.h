@@ -4,15 +4,19 @@
 // The compact snapshot of a graph on which every gradation algorithm runs:
 // vertices numbered 0..n-1 in the graph's vertex enumeration, each one's
 // neighbours sorted by number (compressed sparse rows, both directions of each
-// edge), the Euclidean length of each arc, and the vertices' coordinates.
-// Sorted neighbour lists give the canonical edge order for free: the arcs
-// (u, v) with u < v, in row order, list the edges sorted by (smaller, larger)
-// vertex number.
+// edge) and the vertices' coordinates. Sorted neighbour lists give the
+// canonical edge order for free: the arcs (u, v) with u < v, in row order,
+// list the edges sorted by (smaller, larger) vertex number.
+//
+// Edge lengths are computed from the coordinates when they are needed, not
+// stored: on a million vertices, writing 8 bytes per arc and faulting their
+// pages in cost more than the square roots (benchmark/README.md).
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_EDGE_GRAPH_H
 #define CGAL_MESH_GRADATION_INTERNAL_EDGE_GRAPH_H
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -30,12 +34,24 @@ struct Edge_graph
   /// arcs of vertex u: [row_begin[u], row_begin[u+1])
   std::vector<std::size_t> row_begin{0};
   std::vector<Vertex_id> arc_target;
-  std::vector<double> arc_length;
   std::vector<std::array<double, Dimension> > position;
 
   std::size_t number_of_vertices() const { return row_begin.size() - 1; }
   std::size_t number_of_arcs() const { return arc_target.size(); }
   std::size_t number_of_edges() const { return arc_target.size() / 2; }
+
+  /// The Euclidean length of the edge (u, v), in double from the coordinates:
+  /// the same bits for (v, u), and for double points the same as the square
+  /// root of CGAL's squared distance (the same three squares, summed in order).
+  double length(std::size_t u, std::size_t v) const
+  {
+    double squared = 0;
+    for(std::size_t i = 0; i < std::size_t(Dimension); ++i) {
+      const double d = position[u][i] - position[v][i];
+      squared += d * d;
+    }
+    return std::sqrt(squared);
+  }
 };
 
 /// Adds to `flags` (empty or one per vertex) the neighbours of every flagged vertex.

@@ -4,6 +4,7 @@
 // Takes the snapshot (Edge_graph) of any graph that has a model of
 // GradationGraphTraits: one pass over the vertices, one over the edges, then
 // compressed rows sorted by neighbour number, without duplicate edges or loops.
+// Lengths are not stored (see Edge_graph.h).
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_BUILD_EDGE_GRAPH_H
 #define CGAL_MESH_GRADATION_INTERNAL_BUILD_EDGE_GRAPH_H
@@ -14,8 +15,6 @@
 #include <CGAL/Mesh_gradation/internal/error_messages.h>
 #include <CGAL/Mesh_gradation/internal/point_access.h>
 
-#include <CGAL/assertions.h>
-
 #include <boost/property_map/property_map.hpp>
 
 #include <algorithm>
@@ -24,7 +23,6 @@
 #include <iterator>
 #include <limits>
 #include <string>
-#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -43,23 +41,14 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   typedef Metric_geometry<Dimension> Geometry;
   typedef std::uint32_t Id;
 
-  // Vertices: number, bare point, coordinates.
-  typedef std::decay_t<decltype(Geometry::bare_point(gt, get(vpm, *Traits::vertices(g).begin())))>
-    Bare_point;
-  // With double coordinates the point is its coordinates, kept in position;
-  // other number types (exact kernels) keep their own points for the lengths.
-  static constexpr bool coordinates_are_the_point =
-    std::is_same<std::decay_t<decltype(std::declval<const Bare_point&>().x())>, double>::value;
-  std::vector<Bare_point> points;
+  // Vertices: number and coordinates.
   vertex_list.clear();
   graph.position.clear();
   {
-    // Growing these four arrays one vertex at a time copied them over and over:
+    // Growing these arrays one vertex at a time copied them over and over:
     // counting first halves the vertex pass (90 -> 45 ms on a million vertices).
     const auto range = Traits::vertices(g);
     const std::size_t count = std::size_t(std::distance(range.begin(), range.end()));
-    if(!coordinates_are_the_point)
-      points.reserve(count);
     vertex_list.reserve(count);
     graph.position.reserve(count);
     numbering.reserve(count);
@@ -70,8 +59,7 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
       throw Invalid_input_error(std::string(function_name) +
                                   ": more than 2^32 - 1 vertices are not supported",
                                 "graph");
-    Bare_point p = Geometry::bare_point(gt, get(vpm, v));
-    const auto xyz = Geometry::coordinates(p);
+    const auto xyz = Geometry::coordinates(Geometry::bare_point(gt, get(vpm, v)));
     for(double c : xyz)
       if(!std::isfinite(c))
         throw Invalid_input_error(std::string(function_name) + ": " +
@@ -80,8 +68,6 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
                                   "vertex_point_map", number, {xyz.begin(), xyz.end()});
     numbering.insert(v, Id(number));
     vertex_list.push_back(v);
-    if(!coordinates_are_the_point)
-      points.push_back(p);
     graph.position.push_back(xyz);
   }
   const std::uint32_t duplicate = numbering.finish();
@@ -137,10 +123,7 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   row[n] = target.size();
 
   // Each row sorted and deduplicated. Rows only move down, so row[] becomes
-  // the final offsets in place. (Computing the lengths in this same pass is
-  // 20 ms faster on a million vertices without repeated edges, but their
-  // array must then be sized before deduplication: 80 MiB more at the peak
-  // on a million-point Delaunay triangulation, whose edges come 1.6 times.)
+  // the final offsets in place.
   std::size_t out = 0, begin = row[0];
   for(std::size_t u = 0; u < n; ++u) {
     const std::size_t end = row[u + 1];
@@ -155,22 +138,6 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   target.resize(out);
   target.shrink_to_fit();
   graph.arc_target = std::move(target);
-
-  // The lengths, row by row. Both arcs of an edge get the length computed from
-  // (smaller number, larger number), so they are equal bit for bit; computing
-  // it twice is cheaper than writing it to the other row, a cache miss per edge.
-  graph.arc_length.clear();
-  graph.arc_length.reserve(out); // written once, not zeroed first
-  for(std::size_t u = 0; u < n; ++u)
-    for(std::size_t a = row[u]; a < row[u + 1]; ++a) {
-      const std::size_t v = graph.arc_target[a];
-      const std::size_t first_end = (std::min)(u, v), second_end = (std::max)(u, v);
-      if constexpr(coordinates_are_the_point)
-        graph.arc_length.push_back(Geometry::length(gt, Geometry::point(gt, graph.position[first_end]),
-                                                    Geometry::point(gt, graph.position[second_end])));
-      else
-        graph.arc_length.push_back(Geometry::length(gt, points[first_end], points[second_end]));
-    }
 }
 
 } // namespace internal

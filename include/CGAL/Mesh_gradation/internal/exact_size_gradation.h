@@ -252,7 +252,7 @@ std::size_t grade_sizes_from(const Edge_graph<Dimension>& graph, const GrowthRat
   typedef std::uint32_t Id;
   const std::size_t* row = graph.row_begin.data();
   const Id* target = graph.arc_target.data();
-  const double* length = graph.arc_length.data();
+  const std::array<double, Dimension>* position = graph.position.data();
   const bool has_frozen = !frozen.empty();
 
   double smallest = std::numeric_limits<double>::infinity();
@@ -269,14 +269,14 @@ std::size_t grade_sizes_from(const Edge_graph<Dimension>& graph, const GrowthRat
   std::size_t visits = 0;
   Id u;
   while(queue.pop(u)) {
-    // Prefetch the arcs of the vertex settled next, and in a run of equal
-    // sizes of one further ahead: which vertex comes next depends on the
-    // relaxations, so without this every vertex waits for its arcs' cache
-    // misses one after the other.
+    // Prefetch the arcs and the point of the vertex settled next, and in a
+    // run of equal sizes of one further ahead: which vertex comes next depends
+    // on the relaxations, so without this every vertex waits for its arcs'
+    // cache misses one after the other.
     for(const Id w : {queue.next(), queue.ahead(8)})
       if(w != Size_queue::none) {
         CGAL_MESH_GRADATION_PREFETCH(target + row[w]);
-        CGAL_MESH_GRADATION_PREFETCH(length + row[w]);
+        CGAL_MESH_GRADATION_PREFETCH(position + w);
       }
     const Id far = queue.ahead(16); // only its row offset: it is needed first
     if(far != Size_queue::none)
@@ -286,9 +286,14 @@ std::size_t grade_sizes_from(const Edge_graph<Dimension>& graph, const GrowthRat
     visits += row[u + 1] - row[u];
     for(std::size_t a = row[u]; a < row[u + 1]; ++a) {
       const Id v = target[a];
-      const double candidate = hu + length[a] * rate(u, v);
-      // The scope first: in a parallel run, other threads own the other vertices.
-      if(in_scope(u, v) && candidate < h[v] && !(has_frozen && frozen[v])) {
+      // The scope first: in a parallel run, other threads own the other
+      // vertices. Then hu < h[v], which the candidate below needs anyway (the
+      // length and rate are >= 0): about half the arcs, those to settled
+      // vertices, end there without a square root.
+      if(!in_scope(u, v) || !(hu < h[v]) || (has_frozen && frozen[v]))
+        continue;
+      const double candidate = hu + graph.length(u, v) * rate(u, v);
+      if(candidate < h[v]) {
         h[v] = candidate;
         on_lowered(v);
         queue.push(v);

@@ -11,7 +11,6 @@
 #include <CGAL/number_utils.h>
 
 #include <array>
-#include <cmath>
 #include <type_traits>
 
 namespace CGAL {
@@ -39,20 +38,10 @@ struct Metric_geometry<2>
 {
   template <class GT, class P>
   static auto bare_point(const GT& gt, const P& p) { return gt.construct_point_2_object()(p); }
-  template <class GT, class Q>
-  static double length(const GT& gt, const Q& p, const Q& q)
-  {
-    return std::sqrt(CGAL::to_double(gt.compute_squared_distance_2_object()(p, q)));
-  }
   template <class Q>
   static std::array<double, 2> coordinates(const Q& p)
   {
     return {CGAL::to_double(p.x()), CGAL::to_double(p.y())};
-  }
-  template <class GT>
-  static auto point(const GT& gt, const std::array<double, 2>& c)
-  {
-    return gt.construct_point_2_object()(c[0], c[1]);
   }
 };
 
@@ -61,20 +50,10 @@ struct Metric_geometry<3>
 {
   template <class GT, class P>
   static auto bare_point(const GT& gt, const P& p) { return gt.construct_point_3_object()(p); }
-  template <class GT, class Q>
-  static double length(const GT& gt, const Q& p, const Q& q)
-  {
-    return std::sqrt(CGAL::to_double(gt.compute_squared_distance_3_object()(p, q)));
-  }
   template <class Q>
   static std::array<double, 3> coordinates(const Q& p)
   {
     return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-  }
-  template <class GT>
-  static auto point(const GT& gt, const std::array<double, 3>& c)
-  {
-    return gt.construct_point_3_object()(c[0], c[1], c[2]);
   }
 };
 

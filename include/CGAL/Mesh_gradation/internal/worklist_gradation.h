@@ -170,9 +170,8 @@ bool run_queue(const Edge_graph<Dimension>& g, const Edge_table& edges, const La
     ++visits;
 
     const std::uint32_t p = edges.first[e], q = edges.second[e];
-    // The length from the coordinates, as the snapshot computes it for double
-    // points (the same bits), so that grade_metric_field() can drop the
-    // snapshot's lengths (8 bytes per arc) before the traversal's tables.
+    // The length as Edge_graph::length() computes it (the same bits), with
+    // the edge vector it needs anyway.
     Edge_view<FT, Vector> view{FT(0), FT(rate(p, q)), Vector()};
     double squared_length = 0;
     for(int i = 0; i < Dimension; ++i) {
