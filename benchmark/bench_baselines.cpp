@@ -187,7 +187,7 @@ void bench_cube(int n, const Options& o)
     snap_input[i] = input[snapshot.vertices[i]];
     snap_sizes[i] = input_sizes[snapshot.vertices[i]];
   }
-  const MG::internal::Edge_table table = MG::internal::make_edge_table(g);
+  const MG::internal::Edge_table table(g);
   const baseline::Edge_list edges(g);
   const Law law;
   const MG::Gradation_settings settings; // the defaults of grade_metric_field

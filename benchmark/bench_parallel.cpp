@@ -52,6 +52,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -273,6 +274,17 @@ bool bench_mesh(const Mesh& mesh, const Points& points, const Options& o)
   const std::size_t n = points.size();
   const auto identity = boost::typed_identity_property_map<std::size_t>();
   const auto np = MG::parameters::gradation_ratio(o.gamma0);
+  {
+    // The snapshot is serial in both kinds of call (it goes through the
+    // graph's traits, one edge at a time): it bounds the speed-up of fast calls.
+    std::vector<double> times;
+    for(int r = 0; r < o.runs; ++r) {
+      const auto start = Clock::now();
+      const MG::internal::Graph_snapshot<Mesh, std::decay_t<decltype(np)> > snapshot(mesh, np, "bench_parallel");
+      times.push_back(seconds_since(start));
+    }
+    std::printf("snapshot, serial in both calls: %s ms\n\n", Timing(times).str().c_str());
+  }
   std::printf("| field | serial, ms | parallel, ms | speed-up | visits/edge (serial / parallel) "
               "| modified vertices (s / p) | extra peak MiB (s / p) | check |\n"
               "|---|---|---|---|---|---|---|---|\n");

@@ -25,11 +25,14 @@
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/property_map/property_map.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <map>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -232,6 +235,47 @@ TEST_CASE("axis-aligned on a 2D Delaunay triangulation, with frozen vertices and
   }
   CHECK(bad == 0);
   CHECK(frozen_changed == 0);
+}
+
+TEST_CASE("edge table: the edges in canonical order, each vertex's edges by their other end")
+{
+  // Rows built by hand from a set of pairs (the oracle), and two isolated vertices.
+  const auto dt = random_delaunay_3(300, 8);
+  std::set<std::pair<std::uint32_t, std::uint32_t> > pairs;
+  const std::uint32_t n = std::uint32_t(dt.points.size()) + 2; // two isolated vertices at the end
+  for(const auto& e : dt.edges)
+    pairs.emplace(std::uint32_t((std::min)(e.first, e.second)), std::uint32_t((std::max)(e.first, e.second)));
+  std::vector<std::vector<std::uint32_t> > neighbours(n);
+  for(const auto& e : pairs) {
+    neighbours[e.first].push_back(e.second);
+    neighbours[e.second].push_back(e.first);
+  }
+  MG::internal::Edge_graph<3> g;
+  for(std::uint32_t u = 0; u < n; ++u) {
+    std::sort(neighbours[u].begin(), neighbours[u].end());
+    g.arc_target.insert(g.arc_target.end(), neighbours[u].begin(), neighbours[u].end());
+    g.row_begin.push_back(g.arc_target.size());
+    g.position.push_back({0., 0., 0.});
+  }
+  const MG::internal::Edge_table table(g);
+  CHECK(table.size() == pairs.size());
+  std::size_t e = 0;
+  for(const auto& pq : pairs) {
+    if(e < table.size())
+      CHECK(table.first(e) == pq.first && table.second(e) == pq.second);
+    ++e;
+  }
+  std::size_t listed = 0;
+  for(std::uint32_t w = 0; w < n; ++w) {
+    std::vector<std::uint32_t> others;
+    table.for_each_edge_of(w, [&](std::uint32_t f) {
+      CHECK((table.first(f) == w) != (table.second(f) == w));
+      others.push_back(table.first(f) == w ? table.second(f) : table.first(f));
+    });
+    CHECK(others == neighbours[w]); // every edge of w, in the order of the other end
+    listed += others.size();
+  }
+  CHECK(listed == 2 * pairs.size());
 }
 
 TEST_CASE("diagonal fields are graded axis by axis: the scalar Dijkstra bit for bit, 3 visits per edge")

@@ -11,6 +11,7 @@
 #include <CGAL/Mesh_gradation/Gradation_visitor_base.h>
 #include <CGAL/Mesh_gradation/Invalid_input_error.h>
 #include <CGAL/Mesh_gradation/Seed_gradation_law.h>
+#include <CGAL/Mesh_gradation/internal/Edge_table.h>
 #include <CGAL/Mesh_gradation/internal/Graph_snapshot.h>
 #include <CGAL/Mesh_gradation/internal/common_parameters.h>
 #include <CGAL/Mesh_gradation/internal/error_messages.h>
@@ -24,6 +25,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -326,7 +329,10 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
     log_ratio = internal::checked_vertex_log_ratios(
       snapshot, get_parameter(np, internal_np::vertex_gradation_ratio), function_name, validate);
 
-  const internal::Edge_table edges = per_axis ? internal::Edge_table() : internal::make_edge_table(snapshot.graph);
+  // The traversal numbers edges in 32 bits.
+  if(!per_axis && m > std::size_t((std::numeric_limits<std::uint32_t>::max)()))
+    throw Invalid_input_error(std::string(function_name) + ": more than 2^32 - 1 edges are not supported", "graph");
+  const internal::Edge_table edges = per_axis ? internal::Edge_table() : internal::Edge_table(snapshot.graph);
   const auto progress = [&](std::size_t visits, std::size_t queued) { visitor.on_progress(visits, queued); };
   const auto grade = [&](const auto& rate) {
     if(per_axis) {

@@ -25,6 +25,7 @@
 #define CGAL_MESH_GRADATION_INTERNAL_PARALLEL_GRADATION_H
 
 #include <CGAL/Mesh_gradation/internal/Edge_graph.h>
+#include <CGAL/Mesh_gradation/internal/Edge_table.h>
 #include <CGAL/Mesh_gradation/internal/exact_size_gradation.h>
 #include <CGAL/Mesh_gradation/internal/worklist_gradation.h>
 
@@ -223,7 +224,7 @@ Worklist_result run_worklist_in_parallel(const Edge_graph<Dimension>& g, const E
   const std::size_t number_of_scopes = blocks.number_of_scopes();
   std::vector<std::vector<std::uint32_t> > scope_edges(number_of_scopes), rings(number_of_scopes);
   for(std::size_t e = 0; e < m; ++e)
-    scope_edges[blocks.scope(edges.first[e], edges.second[e])].push_back(std::uint32_t(e));
+    scope_edges[blocks.scope(edges.first(e), edges.second(e))].push_back(std::uint32_t(e));
   for(std::size_t s = 0; s < number_of_scopes; ++s)
     rings[s].resize(scope_edges[s].size());
 
@@ -241,12 +242,12 @@ Worklist_result run_worklist_in_parallel(const Edge_graph<Dimension>& g, const E
     std::vector<std::uint32_t>& ring = rings[s];
     std::size_t count = 0;
     for(const std::uint32_t e : scope_edges[s])
-      if((std::max)(stamp[edges.first[e]], stamp[edges.second[e]]) > last_run[s]) {
+      if((std::max)(stamp[edges.first(e)], stamp[edges.second(e)]) > last_run[s]) {
         state.queued[e] = 1;
         ring[count++] = e;
       }
     bool scope_changed = false;
-    const auto in_scope = [&](std::uint32_t e) { return blocks.scope(edges.first[e], edges.second[e]) == s; };
+    const auto in_scope = [&](std::uint32_t e) { return blocks.scope(edges.first(e), edges.second(e)) == s; };
     const auto on_change = [&](std::uint32_t v) {
       stamp[v] = phase_id;
       scope_changed = true;

@@ -19,6 +19,7 @@
 
 #include <CGAL/Mesh_gradation/Edge_law_interface.h>
 #include <CGAL/Mesh_gradation/internal/Edge_graph.h>
+#include <CGAL/Mesh_gradation/internal/Edge_table.h>
 
 #include <CGAL/assertions.h>
 
@@ -31,40 +32,6 @@
 namespace CGAL {
 namespace Mesh_gradation {
 namespace internal {
-
-/// Edges by number, in canonical order, and the edge of each arc.
-struct Edge_table
-{
-  std::vector<std::uint32_t> first, second; // first < second
-  std::vector<std::uint32_t> arc_edge;      // edge of every arc of the Edge_graph
-  std::size_t size() const { return first.size(); }
-};
-
-template <int Dimension>
-Edge_table make_edge_table(const Edge_graph<Dimension>& g)
-{
-  Edge_table t;
-  const std::size_t n = g.number_of_vertices();
-  t.arc_edge.assign(g.number_of_arcs(), 0);
-  t.first.reserve(g.number_of_edges());
-  t.second.reserve(g.number_of_edges());
-  // Rows are sorted: as u increases, the arc v -> u of an edge (u, v), u < v,
-  // is the next unfilled lower arc of row v.
-  std::vector<std::size_t> lower_cursor(g.row_begin.begin(), g.row_begin.end() - 1);
-  for(std::size_t u = 0; u < n; ++u)
-    for(std::size_t a = g.row_begin[u]; a < g.row_begin[u + 1]; ++a) {
-      const std::uint32_t v = g.arc_target[a];
-      if(v > u) {
-        const std::uint32_t e = std::uint32_t(t.first.size());
-        t.arc_edge[a] = e;
-        CGAL_assertion(g.arc_target[lower_cursor[v]] == u);
-        t.arc_edge[lower_cursor[v]++] = e;
-        t.first.push_back(std::uint32_t(u));
-        t.second.push_back(v);
-      }
-    }
-  return t;
-}
 
 struct Worklist_result
 {
@@ -141,8 +108,7 @@ bool run_queue(const Edge_graph<Dimension>& g, const Edge_table& edges, const La
   // (Wrap-around by comparison: a division per push and pop costs more than the test.)
   std::size_t head = 0, tail = count == capacity ? 0 : count;
   const auto enqueue_edges_of = [&](std::uint32_t w) {
-    for(std::size_t a = g.row_begin[w]; a < g.row_begin[w + 1]; ++a) {
-      const std::uint32_t e = edges.arc_edge[a];
+    edges.for_each_edge_of(w, [&](std::uint32_t e) {
       if(in_scope(e) && queued[e] != 1) { // scope first: other threads own the other edges
         queued[e] = 1;
         ring[tail] = e;
@@ -150,11 +116,11 @@ bool run_queue(const Edge_graph<Dimension>& g, const Edge_table& edges, const La
           tail = 0;
         ++count;
       }
-    }
+    });
   };
 
   // (Initialized from a vertex of the scope: other threads own the others.)
-  Metric new_p = values[edges.first[ring[0]]], new_q = new_p;
+  Metric new_p = values[edges.first(ring[0])], new_q = new_p;
   std::size_t until_progress = capacity;
   bool finished = true;
   while(count > 0) {
@@ -169,7 +135,7 @@ bool run_queue(const Edge_graph<Dimension>& g, const Edge_table& edges, const La
     queued[e] = 0; // before processing: the edge may need another visit
     ++visits;
 
-    const std::uint32_t p = edges.first[e], q = edges.second[e];
+    const std::uint32_t p = edges.first(e), q = edges.second(e);
     // The length as Edge_graph::length() computes it (the same bits), with
     // the edge vector it needs anyway.
     Edge_view<FT, Vector> view{FT(0), FT(rate(p, q)), Vector()};
@@ -240,7 +206,7 @@ Worklist_result run_worklist(const Edge_graph<Dimension>& g, const Edge_table& e
   std::vector<std::uint32_t> ring(m);
   std::size_t count = 0;
   for(std::size_t e = 0; e < m; ++e)
-    if(changed.empty() || changed[edges.first[e]] || changed[edges.second[e]]) {
+    if(changed.empty() || changed[edges.first(e)] || changed[edges.second(e)]) {
       ring[count++] = std::uint32_t(e);
       state.queued[e] = 1;
     }
