@@ -239,12 +239,15 @@ TEST_CASE("axis-aligned on a 2D Delaunay triangulation, with frozen vertices and
 
 TEST_CASE("edge table: the edges in canonical order, each vertex's edges by their other end")
 {
-  // Rows built by hand from a set of pairs (the oracle), and two isolated vertices.
+  // Rows built by hand from a set of pairs (the oracle), with isolated vertices
+  // (empty rows) first, after the 150th point (more than a block of arcs' worth)
+  // and last.
   const auto dt = random_delaunay_3(300, 8);
   std::set<std::pair<std::uint32_t, std::uint32_t> > pairs;
-  const std::uint32_t n = std::uint32_t(dt.points.size()) + 2; // two isolated vertices at the end
+  const std::uint32_t n = std::uint32_t(dt.points.size()) + 103;
+  const auto id = [](std::size_t i) { return std::uint32_t(i + 1 + (i >= 150 ? 100 : 0)); };
   for(const auto& e : dt.edges)
-    pairs.emplace(std::uint32_t((std::min)(e.first, e.second)), std::uint32_t((std::max)(e.first, e.second)));
+    pairs.emplace((std::min)(id(e.first), id(e.second)), (std::max)(id(e.first), id(e.second)));
   std::vector<std::vector<std::uint32_t> > neighbours(n);
   for(const auto& e : pairs) {
     neighbours[e.first].push_back(e.second);
@@ -259,18 +262,28 @@ TEST_CASE("edge table: the edges in canonical order, each vertex's edges by thei
   }
   const MG::internal::Edge_table table(g);
   CHECK(table.size() == pairs.size());
-  std::size_t e = 0;
-  for(const auto& pq : pairs) {
-    if(e < table.size())
-      CHECK(table.first(e) == pq.first && table.second(e) == pq.second);
-    ++e;
-  }
+  CHECK(table.name_bound() == 2 * pairs.size());
+  // The canonical order, and each name's ends as first() and second() find them.
+  std::vector<std::pair<std::uint32_t, std::uint32_t> > listed_edges;
+  std::set<std::uint32_t> names;
+  table.for_each_edge([&](std::uint32_t e, std::uint32_t u, std::uint32_t v) {
+    listed_edges.emplace_back(u, v);
+    names.insert(e);
+    CHECK(e < table.name_bound());
+    CHECK(table.first(e) == u);
+    CHECK(table.second(e) == v);
+  });
+  const std::vector<std::pair<std::uint32_t, std::uint32_t> > sorted_pairs(pairs.begin(), pairs.end());
+  CHECK(listed_edges == sorted_pairs);
+  CHECK(names.size() == pairs.size());
   std::size_t listed = 0;
   for(std::uint32_t w = 0; w < n; ++w) {
     std::vector<std::uint32_t> others;
-    table.for_each_edge_of(w, [&](std::uint32_t f) {
-      CHECK((table.first(f) == w) != (table.second(f) == w));
-      others.push_back(table.first(f) == w ? table.second(f) : table.first(f));
+    table.for_each_edge_of(w, [&](std::uint32_t f, std::uint32_t other) {
+      CHECK(names.count(f) == 1);
+      CHECK(table.first(f) == (std::min)(w, other));
+      CHECK(table.second(f) == (std::max)(w, other));
+      others.push_back(other);
     });
     CHECK(others == neighbours[w]); // every edge of w, in the order of the other end
     listed += others.size();

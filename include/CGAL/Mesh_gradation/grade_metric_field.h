@@ -329,9 +329,9 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
     log_ratio = internal::checked_vertex_log_ratios(
       snapshot, get_parameter(np, internal_np::vertex_gradation_ratio), function_name, validate);
 
-  // The traversal numbers edges in 32 bits.
-  if(!per_axis && m > std::size_t((std::numeric_limits<std::uint32_t>::max)()))
-    throw Invalid_input_error(std::string(function_name) + ": more than 2^32 - 1 edges are not supported", "graph");
+  // The traversal names edges by arc positions, in 32 bits.
+  if(!per_axis && 2 * m > std::size_t((std::numeric_limits<std::uint32_t>::max)()))
+    throw Invalid_input_error(std::string(function_name) + ": more than 2^31 - 1 edges are not supported", "graph");
   const internal::Edge_table edges = per_axis ? internal::Edge_table() : internal::Edge_table(snapshot.graph);
   const auto progress = [&](std::size_t visits, std::size_t queued) { visitor.on_progress(visits, queued); };
   const auto grade = [&](const auto& rate) {

@@ -54,6 +54,17 @@ struct Edge_graph
   }
 };
 
+/// The scope of a serial traversal: every arc (u, v); and nobody to tell
+/// when a vertex changes.
+struct Every_arc
+{
+  bool operator()(std::uint32_t, std::uint32_t) const { return true; }
+};
+struct Ignore_vertex
+{
+  void operator()(std::uint32_t) const {}
+};
+
 /// Adds to `flags` (empty or one per vertex) the neighbours of every flagged vertex.
 template <int Dimension>
 void add_neighbours(const Edge_graph<Dimension>& g, std::vector<unsigned char>& flags)

@@ -1,18 +1,19 @@
 // Copyright (c) 2026 The Mesh_gradation authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The edges of an Edge_graph numbered 0..m-1 in canonical order, sorted by
-// (smaller, larger) end, as the traversal needs them: both ends of an edge,
-// and the edges of a vertex. Edge e is the e-th arc (u, v) with u < v in row
-// order. Each row holds its lower arcs (v < u) first, so the upper arcs of a
-// vertex are a run of consecutive edges, and only the lower arcs need their
-// edge stored: 12 bytes per edge and 4 per vertex, where an edge per arc took
-// 16 per edge (27 MiB less on a million-vertex cube).
+// The edges of an Edge_graph as the traversal needs them: both ends of an
+// edge, the edges of a vertex, all edges in canonical order (sorted by
+// (smaller, larger) end). An edge is named by the position of its upper arc
+// (u, v), u < v, among the graph's arcs: rows are sorted, so canonical order
+// is the names' order, the larger end is the arc's target, and a lower arc
+// (v, u) finds its edge by a binary search for v in the row of u. The smaller
+// end is found by a binary search among a few row offsets, from the row of
+// every 64th arc: the only thing stored, 1/16 byte per edge. Names run over
+// the arcs, so per-edge flags take 2 bytes per edge.
 //
-// Measured and rejected: reading the larger end from the graph (the arc at
-// e + the lower arcs up to the first end's row) instead of storing it saves 4
-// more bytes per edge, but the traversal then waits for two dependent loads
-// per visit: 7-14% slower on a million-vertex cube with rotated ellipsoids.
+// Measured against storing a table of both ends and each lower arc's edge (16
+// bytes per edge) on a million-vertex cube with rotated ellipsoids: the same
+// time, 75 MiB less (benchmark/README.md).
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_EDGE_TABLE_H
 #define CGAL_MESH_GRADATION_INTERNAL_EDGE_TABLE_H
@@ -30,7 +31,7 @@ namespace CGAL {
 namespace Mesh_gradation {
 namespace internal {
 
-/// Requires fewer than 2^32 edges. The graph's rows must outlive the table.
+/// Requires fewer than 2^32 arcs. The graph must outlive the table.
 class Edge_table
 {
 public:
@@ -39,50 +40,64 @@ public:
   Edge_table() = default;
 
   template <int Dimension>
-  explicit Edge_table(const Edge_graph<Dimension>& g) : row_(g.row_begin.data())
+  explicit Edge_table(const Edge_graph<Dimension>& g)
+    : row_(g.row_begin.data()), target_(g.arc_target.data()), vertices_(g.number_of_vertices()),
+      edges_(g.number_of_edges())
   {
-    const Id* target = g.arc_target.data();
-    const std::size_t n = g.number_of_vertices();
-    lower_before_.assign(n + 1, 0);
-    for(std::size_t u = 0; u < n; ++u) {
-      const Id* row = target + row_[u];
-      const std::size_t lower = std::size_t(std::lower_bound(row, target + row_[u + 1], Id(u)) - row);
-      lower_before_[u + 1] = lower_before_[u] + Id(lower);
-    }
-    CGAL_assertion(lower_before_[n] == g.number_of_edges());
-    first_.reserve(g.number_of_edges());
-    second_.reserve(g.number_of_edges());
-    lower_edge_.resize(g.number_of_edges());
-    // As u increases, the arc v -> u of an edge (u, v), u < v, is the next
-    // unfilled lower arc of row v: rows are sorted.
-    std::vector<Id> cursor(lower_before_.begin(), lower_before_.end() - 1);
+    const std::size_t n = vertices_, arcs = g.number_of_arcs();
+    CGAL_precondition(arcs <= std::size_t(Id(-1)));
+    row_of_block_.resize((arcs + block - 1) / block + 1, Id(n == 0 ? 0 : n - 1));
     for(std::size_t u = 0; u < n; ++u)
-      for(std::size_t a = row_[u] + (lower_before_[u + 1] - lower_before_[u]); a < row_[u + 1]; ++a) {
-        lower_edge_[cursor[target[a]]++] = Id(first_.size());
-        first_.push_back(Id(u));
-        second_.push_back(target[a]);
-      }
+      for(std::size_t b = (row_[u] + block - 1) / block; b * block < row_[u + 1]; ++b)
+        row_of_block_[b] = Id(u);
   }
 
-  std::size_t size() const { return first_.size(); }
-  Id first(std::size_t e) const { return first_[e]; }
-  Id second(std::size_t e) const { return second_[e]; }
+  /// The number of edges.
+  std::size_t size() const { return edges_; }
+  /// Names are below this bound (the number of arcs).
+  std::size_t name_bound() const { return 2 * edges_; }
 
-  /// Calls f(e) for each edge of w, in the order of their other end's number.
+  /// The smaller end of edge e.
+  Id first(Id e) const
+  {
+    // The row of e lies between the rows of the blocks' first arcs around it.
+    const std::size_t* from = row_ + row_of_block_[e / block];
+    const std::size_t* to = row_ + row_of_block_[e / block + 1] + 1;
+    return Id(std::upper_bound(from, to, std::size_t(e)) - row_ - 1);
+  }
+  /// The larger end of edge e.
+  Id second(Id e) const { return target_[e]; }
+
+  /// Calls f(e, u, v) for each edge e = (u, v), u < v, in canonical order.
+  template <class F>
+  void for_each_edge(const F& f) const
+  {
+    for(std::size_t u = 0; u < vertices_; ++u)
+      for(std::size_t a = row_[u]; a < row_[u + 1]; ++a)
+        if(target_[a] > u)
+          f(Id(a), Id(u), target_[a]);
+  }
+
+  /// Calls f(e, v) for each edge e = (w, v) of w, by increasing v.
   template <class F>
   void for_each_edge_of(Id w, const F& f) const
   {
-    for(std::size_t c = lower_before_[w]; c < lower_before_[w + 1]; ++c)
-      f(lower_edge_[c]);
-    for(std::size_t e = row_[w] - lower_before_[w]; e < row_[w + 1] - lower_before_[w + 1]; ++e)
-      f(Id(e));
+    for(std::size_t a = row_[w]; a < row_[w + 1]; ++a) {
+      const Id v = target_[a];
+      if(v < w) // the edge is named by the arc w in the row of v
+        f(Id(std::lower_bound(target_ + row_[v], target_ + row_[v + 1], w) - target_), v);
+      else
+        f(Id(a), v);
+    }
   }
 
 private:
-  std::vector<Id> first_, second_; // smaller and larger end of each edge
-  std::vector<Id> lower_edge_;     // edge of each lower arc, in row order
-  std::vector<Id> lower_before_;   // lower arcs in the rows before each vertex's (n + 1)
+  static constexpr std::size_t block = 64;
+
   const std::size_t* row_ = nullptr;
+  const Id* target_ = nullptr;
+  std::size_t vertices_ = 0, edges_ = 0;
+  std::vector<Id> row_of_block_; // the row of arc b * block; the last row at the end
 };
 
 } // namespace internal

@@ -229,16 +229,6 @@ private:
   std::vector<Entry> below_;
 };
 
-/// The scope of a serial run: every arc.
-struct Every_arc
-{
-  bool operator()(std::uint32_t, std::uint32_t) const { return true; }
-};
-struct Ignore_lowered
-{
-  void operator()(std::uint32_t) const {}
-};
-
 /// Dijkstra from the vertices that `for_each_seed(f)` passes to `f`, over the
 /// arcs (u, v) that `in_scope(u, v)` accepts (a parallel run gives each
 /// thread its own part of the graph); `on_lowered(v)` is told of every
@@ -320,7 +310,7 @@ std::size_t grade_sizes_exactly(const Edge_graph<Dimension>& graph, const Growth
       if(seeds.empty() || seeds[i])
         f(std::uint32_t(i));
   };
-  return grade_sizes_from(graph, rate, frozen, h, for_each_seed, Every_arc(), Ignore_lowered());
+  return grade_sizes_from(graph, rate, frozen, h, for_each_seed, Every_arc(), Ignore_vertex());
 }
 
 } // namespace internal

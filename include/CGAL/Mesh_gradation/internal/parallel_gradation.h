@@ -223,12 +223,13 @@ Worklist_result run_worklist_in_parallel(const Edge_graph<Dimension>& g, const E
   const Vertex_blocks blocks(g);
   const std::size_t number_of_scopes = blocks.number_of_scopes();
   std::vector<std::vector<std::uint32_t> > scope_edges(number_of_scopes), rings(number_of_scopes);
-  for(std::size_t e = 0; e < m; ++e)
-    scope_edges[blocks.scope(edges.first(e), edges.second(e))].push_back(std::uint32_t(e));
+  edges.for_each_edge([&](std::uint32_t e, std::uint32_t u, std::uint32_t v) {
+    scope_edges[blocks.scope(u, v)].push_back(e);
+  });
   for(std::size_t s = 0; s < number_of_scopes; ++s)
     rings[s].resize(scope_edges[s].size());
 
-  Worklist_state<Law> state(n, m);
+  Worklist_state<Law> state(n, edges.name_bound());
   // The phase that last changed each vertex (0: the input; -1 for the
   // vertices a local regrading need not look at), and that last ran each scope.
   std::vector<int> stamp(n, changed.empty() ? 0 : -1);
@@ -247,7 +248,7 @@ Worklist_result run_worklist_in_parallel(const Edge_graph<Dimension>& g, const E
         ring[count++] = e;
       }
     bool scope_changed = false;
-    const auto in_scope = [&](std::uint32_t e) { return blocks.scope(edges.first(e), edges.second(e)) == s; };
+    const auto in_scope = [&](std::uint32_t u, std::uint32_t v) { return blocks.scope(u, v) == s; };
     const auto on_change = [&](std::uint32_t v) {
       stamp[v] = phase_id;
       scope_changed = true;

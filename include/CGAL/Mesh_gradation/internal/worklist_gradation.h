@@ -47,11 +47,11 @@ struct Worklist_state
 {
   std::vector<typename Law::Vertex_cache> cache; // decomposition of each vertex
   std::vector<unsigned char> cached;             // whether it is made yet
-  // Per edge: 0 idle, 1 queued, 2 stalled (its last visit asked for a change
+  // Per edge name: 0 idle, 1 queued, 2 stalled (its last visit asked for a change
   // that left both values as they were, bit for bit).
   std::vector<unsigned char> queued;
 
-  Worklist_state(std::size_t n, std::size_t m) : cache(n), cached(n, 0), queued(m, 0) {}
+  Worklist_state(std::size_t n, std::size_t name_bound) : cache(n), cached(n, 0), queued(name_bound, 0) {}
 
   std::size_t number_of_stalled_edges() const
   {
@@ -59,19 +59,9 @@ struct Worklist_state
   }
 };
 
-/// The scope of a serial run: every edge; nobody to tell of changes.
-struct Every_edge
-{
-  bool operator()(std::uint32_t) const { return true; }
-};
-struct Ignore_change
-{
-  void operator()(std::uint32_t) const {}
-};
-
 /// Runs the first-in, first-out queue whose `count` first entries of `ring`
 /// are queued (their `state.queued` set to 1), to the end or to the cap:
-/// only edges that `in_scope` accepts are queued again, `ring` has room for
+/// only edges (u, v) that `in_scope(u, v)` accepts are queued again, `ring` has room for
 /// all of them, and `on_change(v)` is told of every vertex that changes.
 /// Adds the edge visits to `visits`; returns false if the cap stopped it.
 template <class Law, int Dimension, class GrowthRate, class InScope, class OnChange, class Progress>
@@ -108,8 +98,8 @@ bool run_queue(const Edge_graph<Dimension>& g, const Edge_table& edges, const La
   // (Wrap-around by comparison: a division per push and pop costs more than the test.)
   std::size_t head = 0, tail = count == capacity ? 0 : count;
   const auto enqueue_edges_of = [&](std::uint32_t w) {
-    edges.for_each_edge_of(w, [&](std::uint32_t e) {
-      if(in_scope(e) && queued[e] != 1) { // scope first: other threads own the other edges
+    edges.for_each_edge_of(w, [&](std::uint32_t e, std::uint32_t v) {
+      if(in_scope(w, v) && queued[e] != 1) { // scope first: other threads own the other edges
         queued[e] = 1;
         ring[tail] = e;
         if(++tail == capacity)
@@ -202,16 +192,17 @@ Worklist_result run_worklist(const Edge_graph<Dimension>& g, const Edge_table& e
   Worklist_result result;
   if(m == 0)
     return result;
-  Worklist_state<Law> state(n, m);
+  Worklist_state<Law> state(n, edges.name_bound());
   std::vector<std::uint32_t> ring(m);
   std::size_t count = 0;
-  for(std::size_t e = 0; e < m; ++e)
-    if(changed.empty() || changed[edges.first(e)] || changed[edges.second(e)]) {
-      ring[count++] = std::uint32_t(e);
+  edges.for_each_edge([&](std::uint32_t e, std::uint32_t u, std::uint32_t v) {
+    if(changed.empty() || changed[u] || changed[v]) {
+      ring[count++] = e;
       state.queued[e] = 1;
     }
-  result.converged = run_queue(g, edges, law, settings, rate, frozen, values, state, ring, count, Every_edge(),
-                               Ignore_change(), maximum_visits, result.edge_visits, on_progress);
+  });
+  result.converged = run_queue(g, edges, law, settings, rate, frozen, values, state, ring, count, Every_arc(),
+                               Ignore_vertex(), maximum_visits, result.edge_visits, on_progress);
   result.stalled_edges = state.number_of_stalled_edges();
   if(result.stalled_edges > 0)
     result.converged = false;
