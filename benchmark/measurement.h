@@ -15,6 +15,10 @@
 #include <string>
 #include <vector>
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 namespace measurement {
 
 typedef std::chrono::steady_clock Clock;
@@ -61,12 +65,17 @@ inline double status_mib(const char* key)
 /// Peak memory of one phase: resets the kernel's high-water mark (Linux
 /// /proc/self/clear_refs, "5") at the start; `peak()` is the high-water mark
 /// since then and `extra()` its excess over the resident size at the start.
+/// The heap's free pages go back to the system first: the phase would reuse
+/// them without raising the mark (17-20 MiB of a tensor call on the 1M cube).
 struct Memory_phase
 {
   double start_rss;
   bool reset;
   Memory_phase()
   {
+#ifdef __GLIBC__
+    malloc_trim(0);
+#endif
     std::ofstream clear("/proc/self/clear_refs");
     clear << "5";
     clear.close();

@@ -291,6 +291,35 @@ TEST_CASE("edge table: the edges in canonical order, each vertex's edges by thei
   CHECK(listed == 2 * pairs.size());
 }
 
+template <bool Concurrent>
+void check_edge_flags()
+{
+  MG::internal::Edge_flags<Concurrent> flags(130); // three words, the last one partly used
+  for(std::uint32_t e = 0; e < 130; ++e)
+    CHECK(!flags.queued(e));
+  CHECK(flags.number_of_stalled() == 0);
+  for(const std::uint32_t e : {0u, 63u, 64u, 129u})
+    flags.queue(e);
+  for(std::uint32_t e = 0; e < 130; ++e)
+    CHECK(flags.queued(e) == (e == 0 || e == 63 || e == 64 || e == 129));
+  flags.unqueue(63);
+  flags.stall(63);
+  flags.stall(65);
+  CHECK(!flags.queued(63) && flags.queued(64));
+  CHECK(flags.number_of_stalled() == 2);
+  flags.queue(63); // queued again: no longer stalled
+  CHECK(flags.queued(63) && flags.number_of_stalled() == 1);
+  flags.unqueue(0);
+  flags.unqueue(129);
+  CHECK(!flags.queued(0) && !flags.queued(129) && flags.queued(64));
+}
+
+TEST_CASE("edge flags: queued and stalled bits, across word boundaries, plain and atomic")
+{
+  check_edge_flags<false>();
+  check_edge_flags<true>();
+}
+
 TEST_CASE("diagonal fields are graded axis by axis: the scalar Dijkstra bit for bit, 3 visits per edge")
 {
   std::mt19937 rng(21);

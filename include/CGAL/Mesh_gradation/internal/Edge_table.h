@@ -9,11 +9,11 @@
 // (v, u) finds its edge by a binary search for v in the row of u. The smaller
 // end is found by a binary search among a few row offsets, from the row of
 // every 64th arc: the only thing stored, 1/16 byte per edge. Names run over
-// the arcs, so per-edge flags take 2 bytes per edge.
+// the arcs: per-name flags take twice the room of per-edge ones.
 //
-// Measured against storing a table of both ends and each lower arc's edge (16
-// bytes per edge) on a million-vertex cube with rotated ellipsoids: the same
-// time, 75 MiB less (benchmark/README.md).
+// Measured against a table of both ends and of each lower arc's edge (12
+// bytes per edge and 4 per vertex) on a million-vertex cube with rotated
+// ellipsoids: the same time, 75 MiB less (benchmark/README.md).
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_EDGE_TABLE_H
 #define CGAL_MESH_GRADATION_INTERNAL_EDGE_TABLE_H

@@ -229,7 +229,7 @@ Worklist_result run_worklist_in_parallel(const Edge_graph<Dimension>& g, const E
   for(std::size_t s = 0; s < number_of_scopes; ++s)
     rings[s].resize(scope_edges[s].size());
 
-  Worklist_state<Law> state(n, edges.name_bound());
+  Worklist_state<Law, true> state(n, edges.name_bound());
   // The phase that last changed each vertex (0: the input; -1 for the
   // vertices a local regrading need not look at), and that last ran each scope.
   std::vector<int> stamp(n, changed.empty() ? 0 : -1);
@@ -244,7 +244,7 @@ Worklist_result run_worklist_in_parallel(const Edge_graph<Dimension>& g, const E
     std::size_t count = 0;
     for(const std::uint32_t e : scope_edges[s])
       if((std::max)(stamp[edges.first(e)], stamp[edges.second(e)]) > last_run[s]) {
-        state.queued[e] = 1;
+        state.flags.queue(e);
         ring[count++] = e;
       }
     bool scope_changed = false;
@@ -259,7 +259,7 @@ Worklist_result run_worklist_in_parallel(const Edge_graph<Dimension>& g, const E
     return scope_changed;
   };
   const bool capped = run_rounds(blocks, maximum_visits, result.edge_visits, run_scope, on_progress);
-  result.stalled_edges = state.number_of_stalled_edges();
+  result.stalled_edges = state.flags.number_of_stalled();
   result.converged = !capped && result.stalled_edges == 0;
   return result;
 }

@@ -18,6 +18,7 @@
 #define CGAL_MESH_GRADATION_INTERNAL_WORKLIST_GRADATION_H
 
 #include <CGAL/Mesh_gradation/Edge_law_interface.h>
+#include <CGAL/Mesh_gradation/internal/Edge_flags.h>
 #include <CGAL/Mesh_gradation/internal/Edge_graph.h>
 #include <CGAL/Mesh_gradation/internal/Edge_table.h>
 
@@ -40,35 +41,29 @@ struct Worklist_result
   std::size_t stalled_edges = 0;
 };
 
-/// What a run keeps per vertex and per edge. A parallel run shares it between
-/// scopes that touch disjoint vertices and edges.
-template <class Law>
+/// What a run keeps per vertex and per edge. A parallel run (`Concurrent`)
+/// shares it between scopes that touch disjoint vertices and edges.
+template <class Law, bool Concurrent = false>
 struct Worklist_state
 {
   std::vector<typename Law::Vertex_cache> cache; // decomposition of each vertex
   std::vector<unsigned char> cached;             // whether it is made yet
-  // Per edge name: 0 idle, 1 queued, 2 stalled (its last visit asked for a change
-  // that left both values as they were, bit for bit).
-  std::vector<unsigned char> queued;
+  Edge_flags<Concurrent> flags;                  // queued and stalled, per edge name
 
-  Worklist_state(std::size_t n, std::size_t name_bound) : cache(n), cached(n, 0), queued(name_bound, 0) {}
-
-  std::size_t number_of_stalled_edges() const
-  {
-    return std::size_t(std::count(queued.begin(), queued.end(), static_cast<unsigned char>(2)));
-  }
+  Worklist_state(std::size_t n, std::size_t name_bound) : cache(n), cached(n, 0), flags(name_bound) {}
 };
 
 /// Runs the first-in, first-out queue whose `count` first entries of `ring`
-/// are queued (their `state.queued` set to 1), to the end or to the cap:
+/// are queued (flagged in `state.flags`), to the end or to the cap:
 /// only edges (u, v) that `in_scope(u, v)` accepts are queued again, `ring` has room for
 /// all of them, and `on_change(v)` is told of every vertex that changes.
 /// Adds the edge visits to `visits`; returns false if the cap stopped it.
-template <class Law, int Dimension, class GrowthRate, class InScope, class OnChange, class Progress>
+template <class Law, bool Concurrent, int Dimension, class GrowthRate, class InScope, class OnChange,
+          class Progress>
 bool run_queue(const Edge_graph<Dimension>& g, const Edge_table& edges, const Law& law,
                const Gradation_settings& settings, const GrowthRate& rate,
                const std::vector<unsigned char>& frozen, std::vector<typename Law::Metric>& values,
-               Worklist_state<Law>& state, std::vector<std::uint32_t>& ring, std::size_t count,
+               Worklist_state<Law, Concurrent>& state, std::vector<std::uint32_t>& ring, std::size_t count,
                const InScope& in_scope, const OnChange& on_change, std::size_t maximum_visits,
                std::size_t& visits, Progress&& on_progress)
 {
@@ -82,7 +77,7 @@ bool run_queue(const Edge_graph<Dimension>& g, const Edge_table& edges, const La
   CGAL_precondition(count <= capacity);
   std::vector<Cache>& cache = state.cache;
   std::vector<unsigned char>& cached = state.cached;
-  std::vector<unsigned char>& queued = state.queued;
+  Edge_flags<Concurrent>& flags = state.flags;
 
   // Decompositions are made when a vertex is first met: a local regrading
   // touches few vertices.
@@ -99,8 +94,8 @@ bool run_queue(const Edge_graph<Dimension>& g, const Edge_table& edges, const La
   std::size_t head = 0, tail = count == capacity ? 0 : count;
   const auto enqueue_edges_of = [&](std::uint32_t w) {
     edges.for_each_edge_of(w, [&](std::uint32_t e, std::uint32_t v) {
-      if(in_scope(w, v) && queued[e] != 1) { // scope first: other threads own the other edges
-        queued[e] = 1;
+      if(in_scope(w, v) && !flags.queued(e)) { // scope first: other threads own the other edges
+        flags.queue(e);
         ring[tail] = e;
         if(++tail == capacity)
           tail = 0;
@@ -122,7 +117,7 @@ bool run_queue(const Edge_graph<Dimension>& g, const Edge_table& edges, const La
     if(++head == capacity)
       head = 0;
     --count;
-    queued[e] = 0; // before processing: the edge may need another visit
+    flags.unqueue(e); // before processing: the edge may need another visit
     ++visits;
 
     const std::uint32_t p = edges.first(e), q = edges.second(e);
@@ -153,7 +148,7 @@ bool run_queue(const Edge_graph<Dimension>& g, const Edge_table& edges, const La
     if((outcome & second_end_changed) && new_q == values[q])
       outcome &= ~second_end_changed;
     if(asked != no_change && outcome == no_change)
-      queued[e] = 2;
+      flags.stall(e);
     if(outcome & first_end_changed) {
       values[p] = new_p;
       cache[p] = law.make_cache(values[p], settings);
@@ -198,12 +193,12 @@ Worklist_result run_worklist(const Edge_graph<Dimension>& g, const Edge_table& e
   edges.for_each_edge([&](std::uint32_t e, std::uint32_t u, std::uint32_t v) {
     if(changed.empty() || changed[u] || changed[v]) {
       ring[count++] = e;
-      state.queued[e] = 1;
+      state.flags.queue(e);
     }
   });
   result.converged = run_queue(g, edges, law, settings, rate, frozen, values, state, ring, count, Every_arc(),
                                Ignore_vertex(), maximum_visits, result.edge_visits, on_progress);
-  result.stalled_edges = state.number_of_stalled_edges();
+  result.stalled_edges = state.flags.number_of_stalled();
   if(result.stalled_edges > 0)
     result.converged = false;
   return result;
