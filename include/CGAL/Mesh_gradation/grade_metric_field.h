@@ -222,8 +222,10 @@ by axis, by the algorithm of `grade_size_field()` (section \ref MGDiagonal): the
 \throws Invalid_input_error for a tensor that is not valid for the kernel (finite, symmetric
         within \f$ 10^{-10} \f$ relative, positive definite, eigenvalues in range), an
         `isotropy_tolerance` outside \f$ [10^{-12}, 10^{-5}] \f$, a graded tensor that is not
-        finite (the tensor algebra failed on sizes too many orders of magnitude apart),
-        and for the cases of `grade_size_field()`; the caller's map is then untouched.
+        finite (the tensor algebra failed on sizes too many orders of magnitude apart), a
+        graph of \f$ 2^{31} \f$ edges or more when the field is not diagonal (the traversal
+        names edges in 32 bits), and for the cases of `grade_size_field()`; the caller's map
+        is then untouched.
 
 \sa `grade_size_field()`
 \sa \ref Mesh_gradation/seed_example_1.cpp, \ref Mesh_gradation/compare_gradation_laws.cpp

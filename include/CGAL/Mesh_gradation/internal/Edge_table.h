@@ -12,8 +12,9 @@
 // the arcs: per-name flags take twice the room of per-edge ones.
 //
 // Measured against a table of both ends and of each lower arc's edge (12
-// bytes per edge and 4 per vertex) on a million-vertex cube with rotated
-// ellipsoids: the same time, 75 MiB less (benchmark/README.md).
+// bytes per edge and 4 per vertex), rotated ellipsoids: 75 MiB less and the
+// same time on a million-vertex cube; 5-8% slower on a million-point Delaunay
+// triangulation, whose neighbours' rows are random accesses (benchmark/README.md).
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_EDGE_TABLE_H
 #define CGAL_MESH_GRADATION_INTERNAL_EDGE_TABLE_H
