@@ -185,6 +185,11 @@ void run(Reader& in, std::uint8_t flags)
     const auto ev = Eigen::SelfAdjointEigenSolver<Wide>(in_i.template cast<long double>(), Eigen::EigenvaluesOnly).eigenvalues();
     const double condition = ev[0] > 0 ? double(ev[D - 1] / ev[0]) : std::numeric_limits<double>::infinity();
     const double tolerance = 1e-7 + 1e3 * 2.2e-16 * condition;
+    // An input whose smallest eigenvalue even long double cannot tell from 0
+    // (regression_unresolved_condition: eigenvalues 2 and 2.3e-120) gives no
+    // bound, and the measure itself overflows to NaN: nothing can be checked.
+    if(std::isinf(tolerance))
+      continue;
     const double worst = invariant_checks::worst_coarsening(in_i, M[i]);
     if(!(worst > -tolerance)) {
       std::cerr << "worst coarsening " << worst << " (tolerance " << tolerance << ") at end " << i
