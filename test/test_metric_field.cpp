@@ -320,6 +320,24 @@ TEST_CASE("edge flags: queued and stalled bits, across word boundaries, plain an
   check_edge_flags<true>();
 }
 
+TEST_CASE("arrays on huge pages: the contents of reserve() and assign(), storage kept when large enough")
+{
+  // Arrays of 8 MiB and more are advised (from 4 MiB); their contents must not depend on it.
+  std::vector<std::uint32_t> v{1, 2, 3};
+  MG::internal::reserve_on_huge_pages(v, std::size_t(3) << 20);
+  CHECK(v.size() == 3 && v[0] == 1 && v[1] == 2 && v[2] == 3 && v.capacity() >= (std::size_t(3) << 20));
+  const std::uint32_t* data = v.data();
+  MG::internal::assign_on_huge_pages(v, std::size_t(2) << 20, std::uint32_t(7));
+  CHECK(v.data() == data); // the capacity sufficed: no new storage
+  CHECK(v.size() == (std::size_t(2) << 20) &&
+        std::count(v.begin(), v.end(), std::uint32_t(7)) == std::ptrdiff_t(v.size()));
+  std::vector<double> w(5, 1.);
+  MG::internal::assign_on_huge_pages(w, std::size_t(1) << 20, 0.5); // grows: new storage
+  CHECK(w.size() == (std::size_t(1) << 20) && std::count(w.begin(), w.end(), 0.5) == std::ptrdiff_t(w.size()));
+  MG::internal::assign_on_huge_pages(w, 4, 2.); // small: no hint, the same as assign()
+  CHECK(w.size() == 4 && std::count(w.begin(), w.end(), 2.) == 4);
+}
+
 TEST_CASE("diagonal fields are graded axis by axis: the scalar Dijkstra bit for bit, 3 visits per edge")
 {
   std::mt19937 rng(21);

@@ -16,6 +16,7 @@
 #include <CGAL/Mesh_gradation/internal/common_parameters.h>
 #include <CGAL/Mesh_gradation/internal/error_messages.h>
 #include <CGAL/Mesh_gradation/internal/exact_size_gradation.h>
+#include <CGAL/Mesh_gradation/internal/huge_pages.h>
 #include <CGAL/Mesh_gradation/internal/parallel_gradation.h>
 #include <CGAL/Mesh_gradation/internal/per_axis_gradation.h>
 #include <CGAL/Mesh_gradation/internal/worklist_gradation.h>
@@ -299,7 +300,7 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
   if(per_axis)
     axes.reserve(n);
   else
-    values.reserve(n);
+    internal::reserve_on_huge_pages(values, n);
   for(std::size_t i = 0; i < n; ++i) {
     const Metric M = get(metrics, snapshot.vertices[i]);
     if(validate) {
@@ -315,7 +316,7 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
         continue;
       per_axis = false;
       axes = internal::Axis_sizes<D>();
-      values.reserve(n);
+      internal::reserve_on_huge_pages(values, n);
       for(std::size_t j = 0; j < i; ++j)
         values.push_back(symmetric(get(metrics, snapshot.vertices[j])));
     }

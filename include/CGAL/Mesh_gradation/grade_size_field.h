@@ -13,6 +13,7 @@
 #include <CGAL/Mesh_gradation/internal/error_messages.h>
 #include <CGAL/Mesh_gradation/internal/exact_size_gradation.h>
 #include <CGAL/Mesh_gradation/internal/frozen_size_bounds.h>
+#include <CGAL/Mesh_gradation/internal/huge_pages.h>
 #include <CGAL/Mesh_gradation/internal/parallel_gradation.h>
 #include <CGAL/Mesh_gradation/parameters.h>
 
@@ -196,7 +197,9 @@ Gradation_report grade_size_field(const Graph& g, SizeMap sizes,
 
   if(validate)
     internal::check_keys_present(snapshot, sizes, "sizes", function_name);
-  std::vector<double> h(n);
+  std::vector<double> h;
+  internal::reserve_on_huge_pages(h, n);
+  h.resize(n);
   for(std::size_t i = 0; i < n; ++i) {
     h[i] = CGAL::to_double(get(sizes, snapshot.vertices[i]));
     if(validate && (!(h[i] > 0.) || !std::isfinite(h[i])))

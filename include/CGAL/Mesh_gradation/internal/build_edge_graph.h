@@ -13,6 +13,7 @@
 #include <CGAL/Mesh_gradation/internal/Edge_graph.h>
 #include <CGAL/Mesh_gradation/internal/Vertex_numbering.h>
 #include <CGAL/Mesh_gradation/internal/error_messages.h>
+#include <CGAL/Mesh_gradation/internal/huge_pages.h>
 #include <CGAL/Mesh_gradation/internal/point_access.h>
 
 #include <boost/property_map/property_map.hpp>
@@ -49,8 +50,8 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
     // counting first halves the vertex pass (90 -> 45 ms on a million vertices).
     const auto range = Traits::vertices(g);
     const std::size_t count = std::size_t(std::distance(range.begin(), range.end()));
-    vertex_list.reserve(count);
-    graph.position.reserve(count);
+    reserve_on_huge_pages(vertex_list, count);
+    reserve_on_huge_pages(graph.position, count);
     numbering.reserve(count);
   }
   for(const auto& v : Traits::vertices(g)) {
@@ -89,9 +90,9 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   // traffic and first-touch page faults, not arithmetic, so every array below
   // is written once and no scratch array is kept that can be avoided.
   std::vector<std::pair<Id, Id> > pairs;
-  pairs.reserve(8 * n);
+  reserve_on_huge_pages(pairs, 8 * n);
   std::vector<std::size_t>& row = graph.row_begin;
-  row.assign(n + 1, 0);
+  assign_on_huge_pages(row, n + 1, std::size_t(0));
   Traits::for_each_edge(g, [&](const auto& a, const auto& b) {
     const Id u = numbering.find(a), v = numbering.find(b);
     if(u == no_number || v == no_number)
@@ -100,6 +101,8 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
                                   " (or the vertex_index_map is inconsistent)",
                                 "graph");
     if(u != v) {
+      if(pairs.size() == pairs.capacity()) // 3D triangulations report edges more than once
+        reserve_on_huge_pages(pairs, 2 * pairs.size());
       pairs.emplace_back(u, v);
       ++row[u + 1];
       ++row[v + 1];
@@ -112,7 +115,8 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   // meshes enumerate edges nearly sorted, and sorting a sorted row is free.
   for(std::size_t i = 0; i < n; ++i)
     row[i + 1] += row[i];
-  std::vector<Id> target(row[n]);
+  std::vector<Id> target;
+  assign_on_huge_pages(target, row[n], Id(0));
   for(auto e = pairs.rbegin(); e != pairs.rend(); ++e) {
     target[--row[e->second + 1]] = e->first;
     target[--row[e->first + 1]] = e->second;

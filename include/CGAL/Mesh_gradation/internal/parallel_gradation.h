@@ -27,6 +27,7 @@
 #include <CGAL/Mesh_gradation/internal/Edge_graph.h>
 #include <CGAL/Mesh_gradation/internal/Edge_table.h>
 #include <CGAL/Mesh_gradation/internal/exact_size_gradation.h>
+#include <CGAL/Mesh_gradation/internal/huge_pages.h>
 #include <CGAL/Mesh_gradation/internal/worklist_gradation.h>
 
 #include <CGAL/tags.h>
@@ -98,7 +99,8 @@ public:
           axis = i;
         }
       }
-      std::vector<double> x(n);
+      std::vector<double> x;
+      assign_on_huge_pages(x, n, 0.);
       for(std::size_t v = 0; v < n; ++v)
         x[v] = g.position[v][std::size_t(axis)];
       std::vector<double> bounds(count_ - 1);
@@ -222,17 +224,24 @@ Worklist_result run_worklist_in_parallel(const Edge_graph<Dimension>& g, const E
     return result;
   const Vertex_blocks blocks(g);
   const std::size_t number_of_scopes = blocks.number_of_scopes();
+  // Counted first, so that each scope's edges are written once, into storage
+  // of the right size (growing them would fault their pages in twice).
   std::vector<std::vector<std::uint32_t> > scope_edges(number_of_scopes), rings(number_of_scopes);
+  std::vector<std::size_t> scope_size(number_of_scopes, 0);
+  edges.for_each_edge([&](std::uint32_t, std::uint32_t u, std::uint32_t v) { ++scope_size[blocks.scope(u, v)]; });
+  for(std::size_t s = 0; s < number_of_scopes; ++s) {
+    reserve_on_huge_pages(scope_edges[s], scope_size[s]);
+    assign_on_huge_pages(rings[s], scope_size[s], std::uint32_t(0));
+  }
   edges.for_each_edge([&](std::uint32_t e, std::uint32_t u, std::uint32_t v) {
     scope_edges[blocks.scope(u, v)].push_back(e);
   });
-  for(std::size_t s = 0; s < number_of_scopes; ++s)
-    rings[s].resize(scope_edges[s].size());
 
   Worklist_state<Law, true> state(n, edges.name_bound());
   // The phase that last changed each vertex (0: the input; -1 for the
   // vertices a local regrading need not look at), and that last ran each scope.
-  std::vector<int> stamp(n, changed.empty() ? 0 : -1);
+  std::vector<int> stamp;
+  assign_on_huge_pages(stamp, n, changed.empty() ? 0 : -1);
   for(std::size_t v = 0; v < changed.size(); ++v)
     if(changed[v])
       stamp[v] = 0;
@@ -272,7 +281,8 @@ std::size_t grade_sizes_in_parallel(const Edge_graph<Dimension>& graph, const Gr
 {
   const std::size_t n = graph.number_of_vertices();
   const Vertex_blocks blocks(graph);
-  std::vector<int> stamp(n, seeds.empty() ? 0 : -1);
+  std::vector<int> stamp;
+  assign_on_huge_pages(stamp, n, seeds.empty() ? 0 : -1);
   for(std::size_t v = 0; v < seeds.size(); ++v)
     if(seeds[v])
       stamp[v] = 0;

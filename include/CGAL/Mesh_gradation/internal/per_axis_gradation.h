@@ -24,6 +24,7 @@
 
 #include <CGAL/Mesh_gradation/internal/Edge_graph.h>
 #include <CGAL/Mesh_gradation/internal/exact_size_gradation.h>
+#include <CGAL/Mesh_gradation/internal/huge_pages.h>
 #include <CGAL/Mesh_gradation/internal/parallel_gradation.h>
 
 #include <array>
@@ -86,7 +87,7 @@ struct Axis_sizes
   void reserve(std::size_t n)
   {
     for(auto& s : size)
-      s.reserve(n);
+      reserve_on_huge_pages(s, n);
   }
 
   /// Appends the sizes of `M` if it is diagonal with finite positive entries;

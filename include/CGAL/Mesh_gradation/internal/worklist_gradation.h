@@ -21,10 +21,10 @@
 #include <CGAL/Mesh_gradation/internal/Edge_flags.h>
 #include <CGAL/Mesh_gradation/internal/Edge_graph.h>
 #include <CGAL/Mesh_gradation/internal/Edge_table.h>
+#include <CGAL/Mesh_gradation/internal/huge_pages.h>
 
 #include <CGAL/assertions.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -50,7 +50,12 @@ struct Worklist_state
   std::vector<unsigned char> cached;             // whether it is made yet
   Edge_flags<Concurrent> flags;                  // queued and stalled, per edge name
 
-  Worklist_state(std::size_t n, std::size_t name_bound) : cache(n), cached(n, 0), flags(name_bound) {}
+  Worklist_state(std::size_t n, std::size_t name_bound) : flags(name_bound)
+  {
+    reserve_on_huge_pages(cache, n);
+    cache.resize(n);
+    assign_on_huge_pages(cached, n, static_cast<unsigned char>(0));
+  }
 };
 
 /// Runs the first-in, first-out queue whose `count` first entries of `ring`
@@ -188,7 +193,8 @@ Worklist_result run_worklist(const Edge_graph<Dimension>& g, const Edge_table& e
   if(m == 0)
     return result;
   Worklist_state<Law> state(n, edges.name_bound());
-  std::vector<std::uint32_t> ring(m);
+  std::vector<std::uint32_t> ring;
+  assign_on_huge_pages(ring, m, std::uint32_t(0));
   std::size_t count = 0;
   edges.for_each_edge([&](std::uint32_t e, std::uint32_t u, std::uint32_t v) {
     if(changed.empty() || changed[u] || changed[v]) {

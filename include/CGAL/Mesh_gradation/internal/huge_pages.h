@@ -1,0 +1,74 @@
+// Copyright (c) 2026 The Mesh_gradation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Large arrays on transparent huge pages. A gradation call writes arrays of
+// tens of megabytes once, right after allocating them, so first-touch page
+// faults are a large part of a fast call: on a 2-core VM, 10-14 us per 4 KiB
+// page made them two thirds of a scalar call on a million vertices
+// (benchmark/README.md). Where the kernel has transparent huge pages in
+// "madvise" mode (a common default), a hint gets 2 MiB pages, one fault each.
+// Define CGAL_MESH_GRADATION_NO_HUGE_PAGES to turn the hint off.
+
+#ifndef CGAL_MESH_GRADATION_INTERNAL_HUGE_PAGES_H
+#define CGAL_MESH_GRADATION_INTERNAL_HUGE_PAGES_H
+
+#include <cstddef>
+#include <cstdint>
+#include <iterator>
+#include <vector>
+
+#if defined(__linux__) && !defined(CGAL_MESH_GRADATION_NO_HUGE_PAGES)
+#include <sys/mman.h>
+#endif
+
+namespace CGAL {
+namespace Mesh_gradation {
+namespace internal {
+
+/// Asks the kernel to back the whole 4 KiB pages of [p, p + bytes) with huge
+/// pages when they are first touched. Only a hint: without effect off Linux,
+/// for arrays under 4 MiB, or where the kernel declines.
+inline void advise_huge_pages(const void* p, std::size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE) && !defined(CGAL_MESH_GRADATION_NO_HUGE_PAGES)
+  constexpr std::uintptr_t page = 4096, smallest = std::uintptr_t(4) << 20;
+  if(bytes < smallest)
+    return;
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + page - 1) & ~(page - 1);
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(page - 1);
+  (void)madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
+
+/// `v.reserve(n)`, with new storage advised for huge pages before anything
+/// is written to it (`v`'s elements are then moved there). Storage that is
+/// large enough is kept.
+template <class T, class Allocator>
+void reserve_on_huge_pages(std::vector<T, Allocator>& v, std::size_t n)
+{
+  if(v.capacity() >= n)
+    return;
+  std::vector<T, Allocator> larger(v.get_allocator());
+  larger.reserve(n);
+  advise_huge_pages(larger.data(), n * sizeof(T));
+  larger.insert(larger.end(), std::make_move_iterator(v.begin()), std::make_move_iterator(v.end()));
+  v.swap(larger);
+}
+
+/// `v.assign(n, value)` on storage advised for huge pages.
+template <class T, class Allocator>
+void assign_on_huge_pages(std::vector<T, Allocator>& v, std::size_t n, const T& value)
+{
+  v.clear();
+  reserve_on_huge_pages(v, n);
+  v.assign(n, value);
+}
+
+} // namespace internal
+} // namespace Mesh_gradation
+} // namespace CGAL
+
+#endif // CGAL_MESH_GRADATION_INTERNAL_HUGE_PAGES_H
