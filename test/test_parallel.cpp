@@ -218,14 +218,20 @@ TEST_CASE("parallel tensors: the same on 1, 2 and 4 threads, and every invariant
   MG::Gradation_graph_traits<Cube_mesh>::for_each_edge(
     cube, [&](std::size_t a, std::size_t b) { cube_edges.emplace_back(a, b); });
 
-  // Graded axis by axis, the axes in parallel: the serial result, bit for bit.
+  // Graded axis by axis, each axis by the parallel Dijkstra: the serial
+  // result, bit for bit, on any number of threads. Its rounds may examine an
+  // edge more than twice per axis, the same number of times on 1 and 2 threads.
   const auto exact = MG::parameters::gradation_ratio(1.5);
   Tensor_run serial{input, {}};
   serial.report = MG::grade_metric_field(
     cube, boost::make_iterator_property_map(serial.M.begin(), boost::typed_identity_property_map<std::size_t>()), exact);
   const Tensor_run axes = grade_tensors_in_parallel(cube, input, exact, 2);
-  CHECK(count_differences(serial.M, axes.M) == 0 && serial.report.modified_vertices > input.size() / 2);
-  CHECK(serial.report.edge_visits == 3 * serial.report.number_of_edges && axes.report.edge_visits == serial.report.edge_visits);
+  const Tensor_run axes_one_thread = grade_tensors_in_parallel(cube, input, exact, 1);
+  CHECK(count_differences(serial.M, axes.M) == 0 && count_differences(serial.M, axes_one_thread.M) == 0 &&
+        serial.report.modified_vertices > input.size() / 2);
+  CHECK(serial.report.edge_visits == 3 * serial.report.number_of_edges &&
+        axes.report.edge_visits > serial.report.edge_visits &&
+        axes.report.edge_visits == axes_one_thread.report.edge_visits);
 
   // The worklist's parallel order.
   const auto np = MG::parameters::gradation_ratio(1.5).gradation_law(Worklist_seed_law());

@@ -273,51 +273,73 @@ Worklist_result run_worklist_in_parallel(const Edge_graph<Dimension>& g, const E
   return result;
 }
 
-/// The parallel version of grade_sizes_exactly(): the same result, bit for bit.
+/// The parallel version of grade_sizes_exactly(): the same result, bit for
+/// bit. Its blocks and seams depend on the graph only, so one object grades
+/// any number of size fields on it (the axes of a diagonal field).
+template <int Dimension>
+class Parallel_size_grading
+{
+public:
+  explicit Parallel_size_grading(const Edge_graph<Dimension>& graph)
+    : graph_(graph), blocks_(graph), ends_(blocks_.number_of_scopes())
+  {
+    // The vertices with an arc in each seam and in the rest: a block's inside
+    // has all the block's vertices, a seam only those along the cut.
+    for(std::uint32_t u = 0; u < graph.number_of_vertices(); ++u)
+      for(std::size_t a = graph.row_begin[u]; a < graph.row_begin[u + 1]; ++a) {
+        const std::size_t s = blocks_.scope(u, graph.arc_target[a]);
+        if(s >= blocks_.count() && (ends_[s].empty() || ends_[s].back() != u))
+          ends_[s].push_back(u);
+      }
+  }
+
+  /// Grades `h` in place, as grade_sizes_exactly(); returns the arcs examined.
+  template <class GrowthRate>
+  std::size_t operator()(const GrowthRate& rate, const std::vector<unsigned char>& frozen, std::vector<double>& h,
+                         const std::vector<unsigned char>& seeds = {}) const
+  {
+    const std::size_t n = graph_.number_of_vertices();
+    std::vector<int> stamp;
+    assign_on_huge_pages(stamp, n, seeds.empty() ? 0 : -1);
+    for(std::size_t v = 0; v < seeds.size(); ++v)
+      if(seeds[v])
+        stamp[v] = 0;
+    std::vector<int> last_run(blocks_.number_of_scopes(), -1);
+
+    const auto run_scope = [&](std::size_t s, int phase_id, std::size_t, std::size_t& visits, bool&) {
+      const int since = last_run[s];
+      const auto for_each_seed = [&](const auto& f) {
+        for(const std::uint32_t v : s < blocks_.count() ? blocks_.members(s) : ends_[s])
+          if(stamp[v] > since)
+            f(v);
+      };
+      bool scope_changed = false;
+      const auto in_scope = [&](std::uint32_t u, std::uint32_t v) { return blocks_.scope(u, v) == s; };
+      const auto on_lowered = [&](std::uint32_t v) {
+        stamp[v] = phase_id;
+        scope_changed = true;
+      };
+      visits += grade_sizes_from(graph_, rate, frozen, h, for_each_seed, in_scope, on_lowered);
+      last_run[s] = phase_id;
+      return scope_changed;
+    };
+    std::size_t visits = 0;
+    run_rounds(blocks_, std::size_t(-1), visits, run_scope, [](std::size_t, std::size_t) {});
+    return visits;
+  }
+
+private:
+  const Edge_graph<Dimension>& graph_;
+  Vertex_blocks blocks_;
+  std::vector<std::vector<std::uint32_t> > ends_;
+};
+
 template <int Dimension, class GrowthRate>
 std::size_t grade_sizes_in_parallel(const Edge_graph<Dimension>& graph, const GrowthRate& rate,
                                     const std::vector<unsigned char>& frozen, std::vector<double>& h,
                                     const std::vector<unsigned char>& seeds = {})
 {
-  const std::size_t n = graph.number_of_vertices();
-  const Vertex_blocks blocks(graph);
-  std::vector<int> stamp;
-  assign_on_huge_pages(stamp, n, seeds.empty() ? 0 : -1);
-  for(std::size_t v = 0; v < seeds.size(); ++v)
-    if(seeds[v])
-      stamp[v] = 0;
-  std::vector<int> last_run(blocks.number_of_scopes(), -1);
-
-  // The vertices with an arc in each seam and in the rest: a block's inside
-  // has all the block's vertices, a seam only those along the cut.
-  std::vector<std::vector<std::uint32_t> > ends(blocks.number_of_scopes());
-  for(std::uint32_t u = 0; u < n; ++u)
-    for(std::size_t a = graph.row_begin[u]; a < graph.row_begin[u + 1]; ++a) {
-      const std::size_t s = blocks.scope(u, graph.arc_target[a]);
-      if(s >= blocks.count() && (ends[s].empty() || ends[s].back() != u))
-        ends[s].push_back(u);
-    }
-
-  const auto run_scope = [&](std::size_t s, int phase_id, std::size_t, std::size_t& visits, bool&) {
-    const int since = last_run[s];
-    const auto for_each_seed = [&](const auto& f) {
-      for(const std::uint32_t v : s < blocks.count() ? blocks.members(s) : ends[s])
-        if(stamp[v] > since)
-          f(v);
-    };
-    bool scope_changed = false;
-    const auto in_scope = [&](std::uint32_t u, std::uint32_t v) { return blocks.scope(u, v) == s; };
-    const auto on_lowered = [&](std::uint32_t v) {
-      stamp[v] = phase_id;
-      scope_changed = true;
-    };
-    visits += grade_sizes_from(graph, rate, frozen, h, for_each_seed, in_scope, on_lowered);
-    last_run[s] = phase_id;
-    return scope_changed;
-  };
-  std::size_t visits = 0;
-  run_rounds(blocks, std::size_t(-1), visits, run_scope, [](std::size_t, std::size_t) {});
-  return visits;
+  return Parallel_size_grading<Dimension>(graph)(rate, frozen, h, seeds);
 }
 
 } // namespace internal

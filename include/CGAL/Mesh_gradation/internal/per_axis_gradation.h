@@ -148,28 +148,26 @@ struct Axis_sizes
 };
 
 /// Grades a diagonal field in place: on each axis, the sizes by the exact
-/// Dijkstra, from `seeds` (empty: every vertex). With `Parallel`, the axes run
-/// at the same time (each one alone is deterministic: the same result).
-/// Returns the edge visits: one per two arcs examined, so a full grading
-/// visits each edge d times (once per axis).
+/// Dijkstra, from `seeds` (empty: every vertex). With `Parallel`, each axis
+/// is graded by the parallel Dijkstra, which gives the same sizes bit for bit
+/// (d axes at the same time on fewer cores would leave cores idle at the end).
+/// Returns the edge visits: one per two arcs examined, so a full sequential
+/// grading visits each edge d times (once per axis).
 template <bool Parallel, int D, class GrowthRate>
 std::size_t grade_per_axis(const Edge_graph<D>& graph, const GrowthRate& rate,
                            const std::vector<unsigned char>& frozen, const std::vector<unsigned char>& seeds,
                            Axis_sizes<D>& field)
 {
-  std::array<std::size_t, D> arcs{};
-  const auto grade_axis = [&](std::size_t k) {
-    arcs[k] = grade_sizes_exactly(graph, rate, frozen, field.size[k], seeds);
-  };
-  if constexpr(Parallel)
-    for_each_index_in_parallel(D, grade_axis);
-  else
+  std::size_t arcs = 0;
+  if constexpr(Parallel) {
+    const Parallel_size_grading<D> grade_in_parallel(graph);
     for(std::size_t k = 0; k < D; ++k)
-      grade_axis(k);
-  std::size_t total = 0;
-  for(const std::size_t a : arcs)
-    total += a;
-  return total / 2;
+      arcs += grade_in_parallel(rate, frozen, field.size[k], seeds);
+  } else {
+    for(std::size_t k = 0; k < D; ++k)
+      arcs += grade_sizes_exactly(graph, rate, frozen, field.size[k], seeds);
+  }
+  return arcs / 2;
 }
 
 } // namespace internal
