@@ -27,7 +27,7 @@ struct Gradation_report
   /// Number of edge examinations. For `grade_size_field()` each edge is examined
   /// once from each end (two per edge); for tensors, once per queue visit, and
   /// for a diagonal field graded axis by axis once per axis (user manual,
-  /// section \ref MGDiagonal).
+  /// section \ref MGDiagonal). Parallel runs may examine an edge more often.
   std::size_t edge_visits = 0;
   /// Number of vertices whose value was changed.
   std::size_t modified_vertices = 0;

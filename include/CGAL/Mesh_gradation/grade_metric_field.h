@@ -219,7 +219,8 @@ by axis, by the algorithm of `grade_size_field()` (section \ref MGDiagonal): the
 
 \returns a `Gradation_report`: `converged` is `false` if the visit cap stopped the run or if
          edges stalled (`stalled_edges`); `edge_visits` counts the queue visits (for a diagonal
-         field graded axis by axis, each edge once per axis).
+         field graded axis by axis, each edge once per axis; more in parallel, whose rounds
+         may examine an edge again).
 \throws Invalid_input_error for a tensor that is not valid for the kernel (finite, symmetric
         within \f$ 10^{-10} \f$ relative, positive definite, eigenvalues in range), an
         `isotropy_tolerance` outside \f$ [10^{-12}, 10^{-5}] \f$, a graded tensor that is not
