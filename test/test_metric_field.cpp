@@ -336,6 +336,28 @@ TEST_CASE("arrays on huge pages: the contents of reserve() and assign(), storage
   CHECK(w.size() == (std::size_t(1) << 20) && std::count(w.begin(), w.end(), 0.5) == std::ptrdiff_t(w.size()));
   MG::internal::assign_on_huge_pages(w, 4, 2.); // small: no hint, the same as assign()
   CHECK(w.size() == 4 && std::count(w.begin(), w.end(), 2.) == 4);
+
+  // Mapped_allocator: growth from the heap (small) to mapped arrays (from 4 MiB) keeps every element.
+  std::vector<std::uint64_t, MG::internal::Mapped_allocator<std::uint64_t> > mapped;
+  for(std::uint64_t i = 0; i < (std::uint64_t(3) << 20); ++i)
+    mapped.push_back(i * i);
+  std::size_t wrong = 0;
+  for(std::uint64_t i = 0; i < mapped.size(); ++i)
+    wrong += mapped[i] != i * i;
+  CHECK(mapped.size() == (std::size_t(3) << 20) && wrong == 0);
+  decltype(mapped)().swap(mapped); // unmapped
+  CHECK(mapped.capacity() == 0);
+
+  // Axis_sizes takes its room at the first diagonal tensor, not before.
+  const MG::Eigen_metric_kernel<double, 3> kernel;
+  MG::internal::Axis_sizes<3> axes;
+  axes.reserve(1000);
+  Eigen::Matrix3d rotated = Eigen::Matrix3d::Identity();
+  rotated(0, 1) = rotated(1, 0) = 0.5;
+  CHECK(!axes.push_back(kernel, rotated) && axes.size[0].capacity() == 0);
+  CHECK(axes.push_back(kernel, Eigen::Vector3d(4, 16, 64).asDiagonal().toDenseMatrix()) &&
+        axes.size[0].capacity() >= 1000 && axes.size[2].capacity() >= 1000);
+  CHECK(axes.size[0][0] == 0.5 && axes.size[1][0] == 0.25 && axes.size[2][0] == 0.125);
 }
 
 TEST_CASE("diagonal fields are graded axis by axis: the scalar Dijkstra bit for bit, 3 visits per edge")

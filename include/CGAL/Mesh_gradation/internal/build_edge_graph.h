@@ -89,7 +89,7 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   // what is touched.) On a million vertices the snapshot is bound by memory
   // traffic and first-touch page faults, not arithmetic, so every array below
   // is written once and no scratch array is kept that can be avoided.
-  std::vector<std::pair<Id, Id> > pairs;
+  std::vector<std::pair<Id, Id>, Mapped_allocator<std::pair<Id, Id> > > pairs; // freed before the end
   reserve_on_huge_pages(pairs, 8 * n);
   std::vector<std::size_t>& row = graph.row_begin;
   assign_on_huge_pages(row, n + 1, std::size_t(0));
@@ -121,7 +121,7 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
     target[--row[e->second + 1]] = e->first;
     target[--row[e->first + 1]] = e->second;
   }
-  std::vector<std::pair<Id, Id> >().swap(pairs);
+  decltype(pairs)().swap(pairs);
   // Now row[u + 1] is where row u begins: shift down by one.
   std::copy(row.begin() + 1, row.end(), row.begin());
   row[n] = target.size();

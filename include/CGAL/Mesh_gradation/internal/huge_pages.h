@@ -8,6 +8,12 @@
 // (benchmark/README.md). Where the kernel has transparent huge pages in
 // "madvise" mode (a common default), a hint gets 2 MiB pages, one fault each.
 // Define CGAL_MESH_GRADATION_NO_HUGE_PAGES to turn the hint off.
+//
+// A large temporary freed during a call is a second matter: taken from the
+// heap (where a process that freed a large mesh has room), its pages stay
+// resident after it is freed, and the call's peak grows by what later arrays
+// do not reuse (31 MiB on a million-point Delaunay mesh). Mapped_allocator maps
+// such arrays from the kernel and unmaps them when they are freed.
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_HUGE_PAGES_H
 #define CGAL_MESH_GRADATION_INTERNAL_HUGE_PAGES_H
@@ -15,6 +21,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <iterator>
+#include <new>
 #include <vector>
 
 #if defined(__linux__) && !defined(CGAL_MESH_GRADATION_NO_HUGE_PAGES)
@@ -66,6 +73,62 @@ void assign_on_huge_pages(std::vector<T, Allocator>& v, std::size_t n, const T& 
   reserve_on_huge_pages(v, n);
   v.assign(n, value);
 }
+
+/// A standard allocator whose arrays of 4 MiB or more are mapped from the
+/// kernel (and advised for huge pages), and unmapped when freed, on Linux;
+/// `operator new` elsewhere and for smaller arrays.
+template <class T>
+struct Mapped_allocator
+{
+  typedef T value_type;
+
+  Mapped_allocator() = default;
+  template <class U>
+  Mapped_allocator(const Mapped_allocator<U>&) noexcept
+  {}
+
+  T* allocate(std::size_t n)
+  {
+    if(n > std::size_t(-1) / sizeof(T))
+      throw std::bad_array_new_length();
+#if defined(__linux__) && !defined(CGAL_MESH_GRADATION_NO_HUGE_PAGES)
+    if(is_mapped(n)) {
+      void* p = mmap(nullptr, n * sizeof(T), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+      if(p == MAP_FAILED)
+        throw std::bad_alloc();
+      advise_huge_pages(p, n * sizeof(T));
+      return static_cast<T*>(p);
+    }
+#endif
+    return static_cast<T*>(::operator new(n * sizeof(T)));
+  }
+
+  void deallocate(T* p, std::size_t n) noexcept
+  {
+#if defined(__linux__) && !defined(CGAL_MESH_GRADATION_NO_HUGE_PAGES)
+    if(is_mapped(n)) {
+      (void)munmap(p, n * sizeof(T));
+      return;
+    }
+#endif
+    ::operator delete(p);
+    (void)n;
+  }
+
+  template <class U>
+  bool operator==(const Mapped_allocator<U>&) const noexcept
+  {
+    return true;
+  }
+  template <class U>
+  bool operator!=(const Mapped_allocator<U>&) const noexcept
+  {
+    return false;
+  }
+
+private:
+  static bool is_mapped(std::size_t n) { return n * sizeof(T) >= (std::size_t(4) << 20); }
+};
 
 } // namespace internal
 } // namespace Mesh_gradation

@@ -84,11 +84,10 @@ struct Axis_sizes
 {
   std::array<std::vector<double>, D> size;
 
-  void reserve(std::size_t n)
-  {
-    for(auto& s : size)
-      reserve_on_huge_pages(s, n);
-  }
+  /// Room for n vertices, taken at the first push_back() that succeeds: a
+  /// field that is not diagonal at its first vertex then costs nothing (the
+  /// pages would be touched, and stay in the heap once freed).
+  void reserve(std::size_t n) { room_ = n; }
 
   /// Appends the sizes of `M` if it is diagonal with finite positive entries;
   /// false (and nothing appended) otherwise.
@@ -102,8 +101,11 @@ struct Axis_sizes
       for(int k = 0; k < D; ++k)
         if(!(lambda[k] > 0) || !std::isfinite(lambda[k]))
           return false;
-      for(int k = 0; k < D; ++k)
+      for(int k = 0; k < D; ++k) {
+        if(size[k].empty())
+          reserve_on_huge_pages(size[k], room_);
         size[k].push_back(1. / std::sqrt(lambda[k]));
+      }
       return true;
     } else {
       (void)kernel, (void)M;
@@ -145,6 +147,9 @@ struct Axis_sizes
   }
 
   static constexpr std::size_t none = std::size_t(-1);
+
+private:
+  std::size_t room_ = 0;
 };
 
 /// Grades a diagonal field in place: on each axis, the sizes by the exact
