@@ -14,6 +14,7 @@
 // resident after it is freed, and the call's peak grows by what later arrays
 // do not reuse (31 MiB on a million-point Delaunay mesh). Mapped_allocator maps
 // such arrays from the kernel and unmaps them when they are freed.
+// CGAL_MESH_GRADATION_NO_HUGE_PAGES also turns the mapping off (operator new).
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_HUGE_PAGES_H
 #define CGAL_MESH_GRADATION_INTERNAL_HUGE_PAGES_H
