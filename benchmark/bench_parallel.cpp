@@ -21,7 +21,11 @@
 //
 // Usage: bench_parallel [--n 32,64,100,128] [--points 1000000] [--mesh3 file.off]
 //                       [--mesh3-size s] [--fields size,example1,ellipsoids]
-//                       [--gamma 1.5] [--runs 5] [--seed S]
+//                       [--gamma 1.5] [--runs 5] [--seed S] [--heap cold|warm]
+// --heap cold (the default) gives the heap's free pages back to the system
+// before each timed call (malloc_trim) and measures its memory; --heap warm
+// times the calls on the heap the earlier calls left, as in a loop that grades
+// again and again, and measures the memory on one more, untimed, cold call.
 
 #include "structured_cube_mesh.h"
 
@@ -130,6 +134,7 @@ struct Options
   double gamma0 = 1.5;
   int runs = 5;
   unsigned seed = 20261214;
+  bool warm_heap = false;
 };
 
 [[noreturn]] void usage(const char* program)
@@ -137,6 +142,7 @@ struct Options
   std::fprintf(stderr,
                "usage: %s [--n 32,64,100,128] [--points 1000000] [--mesh3 file.off] [--mesh3-size s]\n"
                "          [--fields size,example1,ellipsoids] [--gamma 1.5] [--runs 5] [--seed S]\n"
+               "          [--heap cold|warm]\n"
                "  --n 0 / --points 0: no cube / no Delaunay; --mesh3-size: Mesh_3's cell size,\n"
                "  relative to the domain's bounding-box diagonal\n",
                program);
@@ -171,6 +177,8 @@ Options parse(int argc, char** argv)
       o.runs = std::atoi(value.c_str());
     else if(a == "--seed")
       o.seed = unsigned(std::atol(value.c_str()));
+    else if(a == "--heap" && (value == "cold" || value == "warm"))
+      o.warm_heap = value == "warm";
     else
       usage(argv[0]);
   }
@@ -240,18 +248,29 @@ struct Side
   double extra_mib = 0;
 };
 
-/// Times `call(field)` on fresh copies of `input`; the last result stays in `field`.
+/// Times `call(field)` on fresh copies of `input`; the last result stays in
+/// `field`. On a cold heap each timed call is measured for memory; on a warm
+/// heap, one more call is, untimed (Memory_phase gives the heap's free pages
+/// back to the system first, and the next call then faults its pages in).
 template <class Value, class Call>
-Side time_runs(const std::vector<Value>& input, std::vector<Value>& field, int runs, const Call& call)
+Side time_runs(const std::vector<Value>& input, std::vector<Value>& field, int runs, bool warm_heap,
+               const Call& call)
 {
   Side side;
   std::vector<double> times;
-  for(int r = 0; r < runs; ++r) {
+  for(int r = 0; r < runs + (warm_heap ? 1 : 0); ++r) {
     field = input;
+    if(warm_heap && r < runs) {
+      const auto start = Clock::now();
+      side.report = call();
+      times.push_back(seconds_since(start));
+      continue;
+    }
     Memory_phase memory;
     const auto start = Clock::now();
     side.report = call();
-    times.push_back(seconds_since(start));
+    if(!warm_heap)
+      times.push_back(seconds_since(start));
     side.extra_mib = (std::max)(side.extra_mib, memory.extra());
   }
   side.time = Timing(times);
@@ -294,11 +313,11 @@ bool bench_mesh(const Mesh& mesh, const Points& points, const Options& o)
     if(f == "size") {
       const std::vector<double> input = min_sizes(ellipsoids);
       std::vector<double> field, serial;
-      const Side s = time_runs(input, field, o.runs, [&] {
+      const Side s = time_runs(input, field, o.runs, o.warm_heap, [&] {
         return MG::grade_size_field(mesh, boost::make_iterator_property_map(field.begin(), identity), np);
       });
       serial = field;
-      const Side p = time_runs(input, field, o.runs, [&] {
+      const Side p = time_runs(input, field, o.runs, o.warm_heap, [&] {
         return MG::grade_size_field<CGAL::Parallel_tag>(mesh, boost::make_iterator_property_map(field.begin(), identity),
                                                         np);
       });
@@ -308,11 +327,11 @@ bool bench_mesh(const Mesh& mesh, const Points& points, const Options& o)
     } else {
       const std::vector<Metric> input = f == "example1" ? example_1_field(points) : ellipsoids;
       std::vector<Metric> field;
-      const Side s = time_runs(input, field, o.runs, [&] {
+      const Side s = time_runs(input, field, o.runs, o.warm_heap, [&] {
         return MG::grade_metric_field(mesh, boost::make_iterator_property_map(field.begin(), identity), np);
       });
       const std::vector<Metric> serial = field;
-      const Side p = time_runs(input, field, o.runs, [&] {
+      const Side p = time_runs(input, field, o.runs, o.warm_heap, [&] {
         return MG::grade_metric_field<CGAL::Parallel_tag>(mesh, boost::make_iterator_property_map(field.begin(), identity),
                                                           np);
       });
@@ -401,8 +420,8 @@ bool bench_mesh_3(const Options& o)
 int main(int argc, char** argv)
 {
   const Options o = parse(argc, argv);
-  std::printf("bench_parallel: gamma0 %g, %d runs, %d threads available\n\n", o.gamma0, o.runs,
-              tbb::this_task_arena::max_concurrency());
+  std::printf("bench_parallel: gamma0 %g, %d runs on a %s heap, %d threads available\n\n", o.gamma0, o.runs,
+              o.warm_heap ? "warm" : "cold", tbb::this_task_arena::max_concurrency());
   bool ok = true;
   for(double n : o.n)
     if(n > 0)

@@ -9,7 +9,10 @@
 //    ALGORITHM.md section 6 invariant met (the result may differ from the
 //    serial one: the tensor fixed point depends on the order);
 //  - below one block (8192 vertices) the parallel run is the serial one;
-//  - the visit cap stops a parallel run too, deterministically.
+//  - the visit cap stops a parallel run too, deterministically;
+//  - the parts built on several threads: the blocks are the quantile slabs,
+//    the snapshot's rows are the serial ones, and the tensors read in
+//    parallel give the errors and the switch to full tensors of a serial read.
 
 #include "test_harness.h"
 #include "tensor_helpers.h"
@@ -25,6 +28,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numeric>
 #include <random>
 #include <utility>
@@ -316,6 +320,135 @@ TEST_CASE("the visit cap stops a parallel run, the same way on any number of thr
   CHECK(one.report.edge_visits >= 100000);
   CHECK(one.report.edge_visits == two.report.edge_visits);
   CHECK(count_differences(one.M, two.M) == 0);
+}
+
+TEST_CASE("the blocks are the quantile slabs, and a parallel snapshot is the serial one")
+{
+  // The cube has 41 distinct values per coordinate (ties at every bound);
+  // the Delaunay points have none. Oracle: the sorted coordinates.
+  const Cube_mesh cube(40);
+  const Shuffled_delaunay d(30000, 13);
+  const auto np = MG::parameters::gradation_ratio(1.5);
+  const auto expected_blocks = [](const auto& graph, std::size_t count) {
+    int axis = 0;
+    double longest = -1;
+    for(int i = 0; i < 3; ++i) {
+      double lo = 1e300, hi = -1e300;
+      for(const auto& p : graph.position) {
+        lo = (std::min)(lo, p[std::size_t(i)]);
+        hi = (std::max)(hi, p[std::size_t(i)]);
+      }
+      if(hi - lo >= longest) {
+        longest = hi - lo;
+        axis = i;
+      }
+    }
+    std::vector<double> sorted;
+    for(const auto& p : graph.position)
+      sorted.push_back(p[std::size_t(axis)]);
+    std::sort(sorted.begin(), sorted.end());
+    std::vector<double> bounds;
+    for(std::size_t k = 1; k < count; ++k)
+      bounds.push_back(sorted[k * sorted.size() / count]);
+    std::vector<std::size_t> block;
+    for(const auto& p : graph.position)
+      block.push_back(std::size_t(std::upper_bound(bounds.begin(), bounds.end(), p[std::size_t(axis)]) -
+                                  bounds.begin()));
+    return block;
+  };
+  const auto blocks_of = [](const auto& graph, int threads) {
+    return on_threads(threads, [&] {
+      const MG::internal::Vertex_blocks blocks(graph);
+      std::vector<std::size_t> block;
+      for(std::uint32_t v = 0; v < graph.number_of_vertices(); ++v)
+        block.push_back(blocks.block(v));
+      return block;
+    });
+  };
+  const MG::internal::Graph_snapshot<Cube_mesh, decltype(np)> cube_snapshot(cube, np, "test");
+  const std::vector<std::size_t> cube_blocks = expected_blocks(cube_snapshot.graph, 9);
+  CHECK(blocks_of(cube_snapshot.graph, 2) == cube_blocks && blocks_of(cube_snapshot.graph, 1) == cube_blocks);
+  CHECK(std::count(cube_blocks.begin(), cube_blocks.end(), std::size_t(8)) > 0);
+
+  // The Delaunay graph with every edge twice (once reversed) and a loop per
+  // hundredth vertex: rows to deduplicate and move down.
+  graph_helpers::Graph g(d.points.size());
+  for(const auto& e : d.edges) {
+    boost::add_edge(e.first, e.second, g);
+    boost::add_edge(e.second, e.first, g);
+  }
+  for(std::size_t v = 0; v < d.points.size(); v += 100)
+    boost::add_edge(v, v, g);
+  const auto dnp = MG::parameters::vertex_point_map(graph_helpers::point_map(d.points, g));
+  typedef MG::internal::Graph_snapshot<graph_helpers::Graph, decltype(dnp)> Serial_snapshot;
+  typedef MG::internal::Graph_snapshot<graph_helpers::Graph, decltype(dnp), true> Parallel_snapshot;
+  const Serial_snapshot serial(g, dnp, "test");
+  const Parallel_snapshot parallel = on_threads(2, [&] { return Parallel_snapshot(g, dnp, "test"); });
+  CHECK(serial.graph.row_begin == parallel.graph.row_begin && serial.graph.arc_target == parallel.graph.arc_target);
+  // Each row sorted, without repeats or loops, and one arc per edge end.
+  std::size_t arcs = 0, unsorted = 0;
+  for(std::size_t u = 0; u < serial.number_of_vertices(); ++u)
+    for(std::size_t a = serial.graph.row_begin[u]; a < serial.graph.row_begin[u + 1]; ++a, ++arcs)
+      unsorted += (a > serial.graph.row_begin[u] && serial.graph.arc_target[a - 1] >= serial.graph.arc_target[a]) ||
+                  serial.graph.arc_target[a] == u;
+  std::vector<std::pair<std::size_t, std::size_t> > distinct;
+  for(const auto& e : d.edges)
+    if(e.first != e.second)
+      distinct.emplace_back((std::min)(e.first, e.second), (std::max)(e.first, e.second));
+  std::sort(distinct.begin(), distinct.end());
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  CHECK(unsorted == 0 && arcs == 2 * distinct.size());
+  const std::vector<std::size_t> delaunay_blocks = expected_blocks(serial.graph, 4);
+  CHECK(blocks_of(serial.graph, 2) == delaunay_blocks);
+  for(std::size_t b = 0; b < 4; ++b) // no ties: equal slabs
+    CHECK(std::size_t(std::count(delaunay_blocks.begin(), delaunay_blocks.end(), b)) == d.points.size() / 4);
+}
+
+TEST_CASE("tensors read on several threads: the first bad vertex, and the switch to full tensors")
+{
+  const Cube_mesh cube(40); // 68 921 vertices: many ranges of the parallel read
+  std::vector<Metric> input;
+  for(const auto& p : cube.points)
+    input.push_back(diagonal_metric(example_1_sizes(p)));
+  const auto np = MG::parameters::gradation_ratio(1.5);
+  const auto first_error = [&](const std::vector<Metric>& field) {
+    std::vector<Metric> copy = field;
+    std::size_t vertex = MG::Invalid_input_error::no_vertex;
+    try {
+      on_threads(2, [&] {
+        return MG::grade_metric_field<CGAL::Parallel_tag>(
+          cube, boost::make_iterator_property_map(copy.begin(), boost::typed_identity_property_map<std::size_t>()),
+          np);
+      });
+    } catch(const MG::Invalid_input_error& e) {
+      vertex = e.parameter() == "metrics" ? e.vertex_index() : MG::Invalid_input_error::no_vertex - 1;
+    }
+    // Nothing written (compared bit for bit: the fields hold NaN).
+    CHECK(std::memcmp(copy.data(), field.data(), field.size() * sizeof(Metric)) == 0);
+    return vertex;
+  };
+  Metric rotated = Metric::Identity();
+  rotated(0, 1) = rotated(1, 0) = 0.5;
+  std::vector<Metric> bad = input;
+  bad[60000] = -Metric::Identity();
+  bad[30000](0, 0) = std::nan("");
+  CHECK(first_error(bad) == 30000);
+  bad[10000] = rotated; // not diagonal: the checks go on past it
+  CHECK(first_error(bad) == 30000);
+  bad = input;
+  bad[0] = rotated; // not diagonal at the first vertex
+  bad[100](1, 2) = 2;
+  CHECK(first_error(bad) == 100);
+
+  // One tensor that is not diagonal, late: the seed law then grades full
+  // tensors, as a law that never grades axis by axis does, bit for bit.
+  std::vector<Metric> late = input;
+  late[50000] = rotated * 400.;
+  const Tensor_run seed_law = grade_tensors_in_parallel(cube, late, np, 2);
+  const Tensor_run worklist_law =
+    grade_tensors_in_parallel(cube, late, MG::parameters::gradation_ratio(1.5).gradation_law(Worklist_seed_law()), 2);
+  CHECK(count_differences(seed_law.M, worklist_law.M) == 0 && seed_law.report.modified_vertices > 0);
+  CHECK(seed_law.report.edge_visits == worklist_law.report.edge_visits);
 }
 
 TEST_MAIN()

@@ -41,6 +41,9 @@ it and does not check it.
   addresses. The traversal's guarantee that the same input gives the same
   output, bit for bit, relies on it. Ties that depend on which end is which
   are broken by `Vertex_view::number`.
+- <i>Concurrent calls.</i> A parallel run (`CGAL::Parallel_tag`) calls the
+  same law object from several threads at once, on edges with no common end:
+  `operator()` and `make_cache()` must not modify shared state.
 - <i>Fixed points.</i> A law should report no change when no size would change
   by more than `settings.change_tolerance` (relative), so that a converged
   field is an exact fixed point: grading it again changes nothing and visits

@@ -28,6 +28,10 @@ offered to users, e.g. to interpolate a graded field between the vertices of a
 background mesh. `CGAL::Mesh_gradation::Isotropic_gradation_law` uses only
 `decompose()` and `isotropic()`.
 
+A parallel run (`CGAL::Parallel_tag`) calls the same kernel object from several
+threads at once (`check()` and `diagonal_of()` while reading the tensors, the
+rest through the law): its member functions must not modify shared state.
+
 <b>Interface of the nested types.</b> The seed law and `grade_metric_field()`
 use `Vector`, `Metric` and `Frame` through the subset of Eigen's dense-matrix
 interface that the Eigen model provides: element access `v[i]`, `dot()`,

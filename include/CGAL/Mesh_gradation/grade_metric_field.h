@@ -25,6 +25,8 @@
 #include <boost/property_map/property_map.hpp>
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -68,7 +70,10 @@ by axis, by the algorithm of `grade_size_field()` (section \ref MGDiagonal): the
         another order, which depends only on the points: its result is
         deterministic (independent of the number of threads and of the scheduling) and meets
         the same invariants, but for general tensors it may differ from the sequential result
-        (user manual, section \ref MGParallel).
+        (user manual, section \ref MGParallel). It also reads and checks the tensors on
+        several threads: `get()` of the metric map, and the kernel's and the law's member
+        functions, may be called from several threads at once (for different vertices); `put()`
+        and the visitor's hooks are only called from the calling thread.
 \tparam Graph as for `grade_size_field()`.
 \tparam MetricMap a model of `ReadWritePropertyMap` from the vertex descriptor to the
         kernel's `Metric` (or a type that converts to it); with the default kernel
@@ -240,7 +245,8 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
   constexpr const char* function_name = "CGAL::Mesh_gradation::grade_metric_field";
   using parameters::choose_parameter;
   using parameters::get_parameter;
-  typedef internal::Graph_snapshot<Graph, NamedParameters> Snapshot;
+  constexpr bool parallel = internal::parallel_traversal<ConcurrencyTag>();
+  typedef internal::Graph_snapshot<Graph, NamedParameters, parallel> Snapshot;
   constexpr int D = Snapshot::dimension;
 
   typedef typename CGAL::internal_np::Lookup_named_param_def<
@@ -253,7 +259,6 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
   static_assert(std::is_convertible<typename boost::property_traits<MetricMap>::value_type, Metric>::value,
                 "grade_metric_field: the metric map's values must convert to the kernel's Metric");
 
-  constexpr bool parallel = internal::parallel_traversal<ConcurrencyTag>();
   // Parameters first: a bad one is reported even on an empty graph.
   const double gamma0 = internal::checked_gradation_ratio(np, function_name);
   Gradation_settings settings;
@@ -298,30 +303,71 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
   bool per_axis = cap >= std::size_t(D) * m && internal::law_grades_per_axis(kernel, law);
   internal::Axis_sizes<D> axes;
   std::vector<Metric> values;
-  if(per_axis)
-    axes.reserve(n);
-  else
-    internal::reserve_on_huge_pages(values, n);
-  for(std::size_t i = 0; i < n; ++i) {
-    const Metric M = get(metrics, snapshot.vertices[i]);
-    if(validate) {
-      const std::string problem = kernel.check(M);
-      if(!problem.empty())
-        throw Invalid_input_error(std::string(function_name) + ": the metric of " +
-                                    internal::describe_vertex(i, snapshot.graph.position[i]) + " " + problem,
-                                  "metrics", i,
-                                  {snapshot.graph.position[i].begin(), snapshot.graph.position[i].end()});
+  const auto check = [&](std::size_t i, const Metric& M) {
+    const std::string problem = kernel.check(M);
+    if(!problem.empty())
+      throw Invalid_input_error(std::string(function_name) + ": the metric of " +
+                                  internal::describe_vertex(i, snapshot.graph.position[i]) + " " + problem,
+                                "metrics", i, {snapshot.graph.position[i].begin(), snapshot.graph.position[i].end()});
+  };
+  bool checked = false; // every tensor checked and, per axis, read
+  if constexpr(parallel) {
+    // The checks, and the sizes of a diagonal field, on several threads (the
+    // map is only read). An error names the first bad vertex by number, as in
+    // a sequential call. A field not diagonal at its first vertex takes no room.
+    const std::size_t none = axes.none;
+    std::array<double, D> sizes;
+    if(per_axis && !(n > 0 && axes.sizes_of(kernel, symmetric(get(metrics, snapshot.vertices[0])), sizes)))
+      per_axis = false;
+    if(per_axis)
+      axes.resize(n);
+    std::atomic<std::size_t> first_invalid(none), first_not_diagonal(none);
+    const auto lower = [](std::atomic<std::size_t>& first, std::size_t i) {
+      std::size_t seen = first.load();
+      while(i < seen && !first.compare_exchange_weak(seen, i)) {
+      }
+    };
+    internal::for_each_range_in_parallel(n, [&](std::size_t begin, std::size_t end) {
+      for(std::size_t i = begin; i < end && i < first_invalid.load(); ++i) {
+        const Metric M = get(metrics, snapshot.vertices[i]);
+        if(validate && !kernel.check(M).empty())
+          lower(first_invalid, i);
+        else if(per_axis && i < first_not_diagonal.load() && !axes.set(i, kernel, symmetric(M)))
+          lower(first_not_diagonal, i);
+      }
+    });
+    if(first_invalid != none) {
+      check(first_invalid, get(metrics, snapshot.vertices[first_invalid])); // throws
+      throw Invalid_input_error(std::string(function_name) +
+                                  ": the metric kernel's check() gave two answers for one tensor",
+                                "metric_kernel");
     }
-    if(per_axis) {
-      if(axes.push_back(kernel, symmetric(M)))
-        continue;
+    if(first_not_diagonal != none) {
       per_axis = false;
       axes = internal::Axis_sizes<D>();
-      internal::reserve_on_huge_pages(values, n);
-      for(std::size_t j = 0; j < i; ++j)
-        values.push_back(symmetric(get(metrics, snapshot.vertices[j])));
     }
-    values.push_back(symmetric(M));
+    checked = true;
+  }
+  if(!(checked && per_axis)) {
+    if(per_axis)
+      axes.reserve(n);
+    else
+      internal::reserve_on_huge_pages(values, n);
+    for(std::size_t i = 0; i < n; ++i) {
+      const Metric M = get(metrics, snapshot.vertices[i]);
+      if(validate && !checked)
+        check(i, M);
+      if(per_axis) {
+        if(axes.push_back(kernel, symmetric(M)))
+          continue;
+        per_axis = false;
+        axes = internal::Axis_sizes<D>();
+        internal::reserve_on_huge_pages(values, n);
+        for(std::size_t j = 0; j < i; ++j)
+          values.push_back(symmetric(get(metrics, snapshot.vertices[j])));
+      }
+      values.push_back(symmetric(M));
+    }
   }
   const std::vector<unsigned char> frozen = internal::frozen_flags(snapshot, np, function_name);
   const std::vector<unsigned char> changed = internal::changed_flags(snapshot, np, function_name);

@@ -192,7 +192,7 @@ Gradation_report grade_size_field(const Graph& g, SizeMap sizes,
   const bool validate = internal::validation_enabled(np);
   if(validate)
     internal::check_point_map_keys(g, np, function_name);
-  const internal::Graph_snapshot<Graph, NamedParameters> snapshot(g, np, function_name);
+  const internal::Graph_snapshot<Graph, NamedParameters, parallel> snapshot(g, np, function_name);
   const std::size_t n = snapshot.number_of_vertices();
 
   if(validate)

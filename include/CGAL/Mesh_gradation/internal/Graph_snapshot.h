@@ -62,7 +62,8 @@ struct Graph_parameters
 };
 
 /// The snapshot of a graph, with the descriptors of its vertices by number.
-template <class Graph, class NamedParameters>
+/// With `Parallel`, its rows are sorted on several threads (same result).
+template <class Graph, class NamedParameters, bool Parallel = false>
 struct Graph_snapshot
 {
   typedef Graph_parameters<Graph, NamedParameters> Parameters;
@@ -82,10 +83,10 @@ struct Graph_snapshot
     typedef Vertex_numbering<vertex_descriptor, typename Parameters::Vertex_index_map> Numbering;
     if constexpr(Parameters::has_index_map) {
       Numbering numbering(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_index));
-      build_edge_graph<dimension, Traits>(g, vpm, gt, numbering, function_name, vertices, graph);
+      build_edge_graph<dimension, Traits, Parallel>(g, vpm, gt, numbering, function_name, vertices, graph);
     } else {
       Numbering numbering;
-      build_edge_graph<dimension, Traits>(g, vpm, gt, numbering, function_name, vertices, graph);
+      build_edge_graph<dimension, Traits, Parallel>(g, vpm, gt, numbering, function_name, vertices, graph);
     }
   }
 

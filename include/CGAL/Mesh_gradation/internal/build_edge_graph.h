@@ -4,7 +4,8 @@
 // Takes the snapshot (Edge_graph) of any graph that has a model of
 // GradationGraphTraits: one pass over the vertices, one over the edges, then
 // compressed rows sorted by neighbour number, without duplicate edges or loops.
-// Lengths are not stored (see Edge_graph.h).
+// Lengths are not stored (see Edge_graph.h). In a parallel call, the rows
+// are sorted on several threads, with the same result.
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_BUILD_EDGE_GRAPH_H
 #define CGAL_MESH_GRADATION_INTERNAL_BUILD_EDGE_GRAPH_H
@@ -14,6 +15,7 @@
 #include <CGAL/Mesh_gradation/internal/Vertex_numbering.h>
 #include <CGAL/Mesh_gradation/internal/error_messages.h>
 #include <CGAL/Mesh_gradation/internal/huge_pages.h>
+#include <CGAL/Mesh_gradation/internal/parallel_for.h>
 #include <CGAL/Mesh_gradation/internal/point_access.h>
 
 #include <boost/property_map/property_map.hpp>
@@ -31,8 +33,10 @@ namespace CGAL {
 namespace Mesh_gradation {
 namespace internal {
 
-/// Fills `graph` and `vertex_list` (the descriptors, by number).
-template <int Dimension, class Traits, class Graph, class VertexPointMap, class GeomTraits,
+/// Fills `graph` and `vertex_list` (the descriptors, by number). The edges
+/// are read on the calling thread; with `Parallel`, the rows are then sorted
+/// on several.
+template <int Dimension, class Traits, bool Parallel, class Graph, class VertexPointMap, class GeomTraits,
           class Numbering>
 void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTraits& gt,
                       Numbering& numbering, const char* function_name,
@@ -126,19 +130,29 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   std::copy(row.begin() + 1, row.end(), row.begin());
   row[n] = target.size();
 
-  // Each row sorted and deduplicated. Rows only move down, so row[] becomes
-  // the final offsets in place.
-  std::size_t out = 0, begin = row[0];
+  // Each row sorted and deduplicated (its new length kept in `length`), then
+  // moved down over the repeats of the rows before it, so that row[] becomes
+  // the final offsets in place. Meshes that report each edge once have no
+  // repeat, and nothing moves.
+  std::vector<Id> length;
+  assign_on_huge_pages(length, n, Id(0));
+  for_each_range<Parallel>(n, [&](std::size_t first_row, std::size_t last_row) {
+    for(std::size_t u = first_row; u < last_row; ++u) {
+      const auto first = target.begin() + std::ptrdiff_t(row[u]), last = target.begin() + std::ptrdiff_t(row[u + 1]);
+      std::sort(first, last);
+      length[u] = Id(std::unique(first, last) - first);
+    }
+  });
+  std::size_t out = 0;
   for(std::size_t u = 0; u < n; ++u) {
-    const std::size_t end = row[u + 1];
-    const auto first = target.begin() + std::ptrdiff_t(begin);
-    auto last = target.begin() + std::ptrdiff_t(end);
-    std::sort(first, last);
-    last = std::unique(first, last);
-    out = std::size_t(std::copy(first, last, target.begin() + std::ptrdiff_t(out)) - target.begin());
-    row[u + 1] = out;
-    begin = end;
+    const std::size_t begin = row[u];
+    if(begin != out)
+      std::copy(target.begin() + std::ptrdiff_t(begin), target.begin() + std::ptrdiff_t(begin + length[u]),
+                target.begin() + std::ptrdiff_t(out));
+    row[u] = out;
+    out += length[u];
   }
+  row[n] = out;
   target.resize(out);
   target.shrink_to_fit();
   graph.arc_target = std::move(target);

@@ -28,14 +28,10 @@
 #include <CGAL/Mesh_gradation/internal/Edge_table.h>
 #include <CGAL/Mesh_gradation/internal/exact_size_gradation.h>
 #include <CGAL/Mesh_gradation/internal/huge_pages.h>
+#include <CGAL/Mesh_gradation/internal/parallel_for.h>
 #include <CGAL/Mesh_gradation/internal/worklist_gradation.h>
 
 #include <CGAL/tags.h>
-
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#endif
 
 #include <algorithm>
 #include <cstddef>
@@ -56,6 +52,23 @@ constexpr bool parallel_traversal()
   static_assert(!parallel, "Parallel_tag is enabled but TBB is unavailable.");
 #endif
   return parallel;
+}
+
+/// Sets bound[k - 1] to the element of rank q(k) = k n / count of `x` (n
+/// elements) for k in (first, last), where [q(first), q(last)) holds the
+/// elements of those ranks, in any order (they are reordered). Halves of the
+/// range run at the same time; each bound is read before its halves move it.
+inline void find_quantiles(std::vector<double>& x, std::size_t count, std::size_t first, std::size_t last,
+                           std::vector<double>& bound)
+{
+  if(last - first < 2)
+    return;
+  const std::size_t n = x.size(), middle = (first + last) / 2;
+  const auto rank = [&](std::size_t k) { return x.begin() + std::ptrdiff_t(k * n / count); };
+  std::nth_element(rank(first), rank(middle), rank(last));
+  bound[middle - 1] = *rank(middle);
+  invoke_in_parallel([&] { find_quantiles(x, count, first, middle, bound); },
+                     [&] { find_quantiles(x, count, middle, last, bound); });
 }
 
 /// Blocks of vertices, and the scopes of the edges. The blocks are slabs
@@ -104,17 +117,13 @@ public:
       for(std::size_t v = 0; v < n; ++v)
         x[v] = g.position[v][std::size_t(axis)];
       std::vector<double> bounds(count_ - 1);
-      auto from = x.begin();
-      for(std::size_t k = 1; k < count_; ++k) {
-        const auto nth = x.begin() + std::ptrdiff_t(k * n / count_);
-        std::nth_element(from, nth, x.end());
-        bounds[k - 1] = *nth;
-        from = nth;
-      }
-      for(std::size_t v = 0; v < n; ++v)
-        block_[v] = static_cast<unsigned char>(std::upper_bound(bounds.begin(), bounds.end(),
-                                                                g.position[v][std::size_t(axis)]) -
-                                               bounds.begin());
+      find_quantiles(x, count_, 0, count_, bounds);
+      for_each_range_in_parallel(n, [&](std::size_t begin, std::size_t end) {
+        for(std::size_t v = begin; v < end; ++v)
+          block_[v] = static_cast<unsigned char>(std::upper_bound(bounds.begin(), bounds.end(),
+                                                                  g.position[v][std::size_t(axis)]) -
+                                                 bounds.begin());
+      });
     }
     for(std::size_t v = 0; v < n; ++v)
       members_[block_[v]].push_back(std::uint32_t(v));
@@ -122,6 +131,7 @@ public:
 
   std::size_t count() const { return count_; }
   std::size_t number_of_scopes() const { return 2 * count_; }
+  std::size_t block(std::uint32_t v) const { return block_[v]; }
   std::size_t rest() const { return 2 * count_ - 1; }
 
   std::size_t scope(std::uint32_t u, std::uint32_t v) const
@@ -155,21 +165,6 @@ private:
   std::vector<unsigned char> block_; // block of each vertex
   std::vector<std::vector<std::uint32_t> > members_;
 };
-
-/// Calls f(i) for i in [0, k), on as many threads as TBB gives.
-template <class F>
-void for_each_index_in_parallel(std::size_t k, const F& f)
-{
-#ifdef CGAL_LINKED_WITH_TBB
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, k, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-    for(std::size_t i = r.begin(); i != r.end(); ++i)
-      f(i);
-  });
-#else
-  for(std::size_t i = 0; i < k; ++i)
-    f(i);
-#endif
-}
 
 /// The rounds of phases, for either kind of field. `run_scope(scope, phase_id,
 /// budget, visits)` runs one scope and returns whether it changed a vertex
@@ -284,13 +279,41 @@ public:
     : graph_(graph), blocks_(graph), ends_(blocks_.number_of_scopes())
   {
     // The vertices with an arc in each seam and in the rest: a block's inside
-    // has all the block's vertices, a seam only those along the cut.
-    for(std::uint32_t u = 0; u < graph.number_of_vertices(); ++u)
-      for(std::size_t a = graph.row_begin[u]; a < graph.row_begin[u + 1]; ++a) {
-        const std::size_t s = blocks_.scope(u, graph.arc_target[a]);
-        if(s >= blocks_.count() && (ends_[s].empty() || ends_[s].back() != u))
-          ends_[s].push_back(u);
-      }
+    // has all the block's vertices, a seam only those along the cut. Each
+    // block finds its own, by increasing number, and the lists of the two
+    // blocks of a seam are merged.
+    const std::size_t count = blocks_.count(), rest = blocks_.rest();
+    struct Block_ends
+    {
+      std::vector<std::uint32_t> lower_seam, upper_seam, long_edges; // with b - 1, with b + 1, the rest
+    };
+    std::vector<Block_ends> found(count);
+    for_each_index_in_parallel(count, [&](std::size_t b) {
+      Block_ends& mine = found[b];
+      const auto add = [](std::vector<std::uint32_t>& list, std::uint32_t u) {
+        if(list.empty() || list.back() != u)
+          list.push_back(u);
+      };
+      for(const std::uint32_t u : blocks_.members(b))
+        for(std::size_t a = graph.row_begin[u]; a < graph.row_begin[u + 1]; ++a) {
+          const std::size_t s = blocks_.scope(u, graph.arc_target[a]);
+          if(s < count) // the block's inside
+            continue;
+          add(s == rest ? mine.long_edges : s == count + b ? mine.upper_seam : mine.lower_seam, u);
+        }
+    });
+    for(std::size_t b = 0; b + 1 < count; ++b) {
+      std::vector<std::uint32_t>& seam = ends_[count + b];
+      const std::vector<std::uint32_t>& below = found[b].upper_seam;
+      const std::vector<std::uint32_t>& above = found[b + 1].lower_seam;
+      seam.resize(below.size() + above.size());
+      std::merge(below.begin(), below.end(), above.begin(), above.end(), seam.begin());
+    }
+    if(count > 1) {
+      for(const Block_ends& mine : found)
+        ends_[rest].insert(ends_[rest].end(), mine.long_edges.begin(), mine.long_edges.end());
+      std::sort(ends_[rest].begin(), ends_[rest].end());
+    }
   }
 
   /// Grades `h` in place, as grade_sizes_exactly(); returns the arcs examined.

@@ -94,23 +94,35 @@ struct Axis_sizes
   template <class Kernel, class Metric>
   bool push_back(const Kernel& kernel, const Metric& M)
   {
-    if constexpr(Kernel_reads_diagonals<Kernel>::value) {
-      typename Kernel::Vector lambda;
-      if(!kernel.diagonal_of(M, lambda))
-        return false;
-      for(int k = 0; k < D; ++k)
-        if(!(lambda[k] > 0) || !std::isfinite(lambda[k]))
-          return false;
-      for(int k = 0; k < D; ++k) {
-        if(size[k].empty())
-          reserve_on_huge_pages(size[k], room_);
-        size[k].push_back(1. / std::sqrt(lambda[k]));
-      }
-      return true;
-    } else {
-      (void)kernel, (void)M;
+    std::array<double, D> h;
+    if(!sizes_of(kernel, M, h))
       return false;
+    for(int k = 0; k < D; ++k) {
+      if(size[k].empty())
+        reserve_on_huge_pages(size[k], room_);
+      size[k].push_back(h[k]);
     }
+    return true;
+  }
+
+  /// Room for the sizes of n vertices, written by set(), which several
+  /// threads may call at once for different vertices.
+  void resize(std::size_t n)
+  {
+    for(int k = 0; k < D; ++k)
+      assign_on_huge_pages(size[k], n, 0.);
+  }
+
+  /// Writes the sizes of `M` as those of vertex i, as push_back() appends them.
+  template <class Kernel, class Metric>
+  bool set(std::size_t i, const Kernel& kernel, const Metric& M)
+  {
+    std::array<double, D> h;
+    if(!sizes_of(kernel, M, h))
+      return false;
+    for(int k = 0; k < D; ++k)
+      size[k][i] = h[k];
+    return true;
   }
 
   /// The first vertex whose graded metric would not be finite, or none.
@@ -147,6 +159,26 @@ struct Axis_sizes
   }
 
   static constexpr std::size_t none = std::size_t(-1);
+
+  /// The sizes of `M` if it is diagonal with finite positive entries; false otherwise.
+  template <class Kernel, class Metric>
+  static bool sizes_of(const Kernel& kernel, const Metric& M, std::array<double, D>& h)
+  {
+    if constexpr(Kernel_reads_diagonals<Kernel>::value) {
+      typename Kernel::Vector lambda;
+      if(!kernel.diagonal_of(M, lambda))
+        return false;
+      for(int k = 0; k < D; ++k)
+        if(!(lambda[k] > 0) || !std::isfinite(lambda[k]))
+          return false;
+      for(int k = 0; k < D; ++k)
+        h[std::size_t(k)] = 1. / std::sqrt(lambda[k]);
+      return true;
+    } else {
+      (void)kernel, (void)M, (void)h;
+      return false;
+    }
+  }
 
 private:
   std::size_t room_ = 0;

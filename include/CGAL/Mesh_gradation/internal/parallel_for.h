@@ -1,0 +1,78 @@
+// Copyright (c) 2026 The Mesh_gradation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The three loop shapes the parallel code needs, on TBB when it is linked
+// (CGAL_LINKED_WITH_TBB) and sequential otherwise, so that callers need no
+// #ifdef of their own.
+
+#ifndef CGAL_MESH_GRADATION_INTERNAL_PARALLEL_FOR_H
+#define CGAL_MESH_GRADATION_INTERNAL_PARALLEL_FOR_H
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
+#endif
+
+#include <cstddef>
+
+namespace CGAL {
+namespace Mesh_gradation {
+namespace internal {
+
+/// Calls f(i) for i in [0, k), on as many threads as TBB gives.
+template <class F>
+void for_each_index_in_parallel(std::size_t k, const F& f)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, k, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+    for(std::size_t i = r.begin(); i != r.end(); ++i)
+      f(i);
+  });
+#else
+  for(std::size_t i = 0; i < k; ++i)
+    f(i);
+#endif
+}
+
+/// Calls f(begin, end) on consecutive ranges that cover [0, k), on as many
+/// threads as TBB gives: for loops over vertices, whose iterations are too
+/// short to be tasks one by one.
+template <class F>
+void for_each_range_in_parallel(std::size_t k, const F& f)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, k, 4096),
+                    [&](const tbb::blocked_range<std::size_t>& r) { f(r.begin(), r.end()); });
+#else
+  f(std::size_t(0), k);
+#endif
+}
+
+/// Calls f() and g(), at the same time if TBB is there.
+template <class F, class G>
+void invoke_in_parallel(const F& f, const G& g)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::parallel_invoke(f, g);
+#else
+  f();
+  g();
+#endif
+}
+
+/// for_each_range_in_parallel() if `Parallel`, else one call f(0, k).
+template <bool Parallel, class F>
+void for_each_range(std::size_t k, const F& f)
+{
+  if constexpr(Parallel)
+    for_each_range_in_parallel(k, f);
+  else
+    f(std::size_t(0), k);
+}
+
+} // namespace internal
+} // namespace Mesh_gradation
+} // namespace CGAL
+
+#endif // CGAL_MESH_GRADATION_INTERNAL_PARALLEL_FOR_H
