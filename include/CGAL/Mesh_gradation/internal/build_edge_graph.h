@@ -130,27 +130,28 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   std::copy(row.begin() + 1, row.end(), row.begin());
   row[n] = target.size();
 
-  // Each row sorted and deduplicated (its new length kept in `length`), then
-  // moved down over the repeats of the rows before it, so that row[] becomes
-  // the final offsets in place. Meshes that report each edge once have no
-  // repeat, and nothing moves.
-  std::vector<Id> length;
-  assign_on_huge_pages(length, n, Id(0));
+  // Each row sorted and deduplicated, its repeats overwritten by no_number
+  // (no vertex has it), then moved down over the repeats of the rows before
+  // it, so that row[] becomes the final offsets in place. Meshes that report
+  // each edge once have no repeat, and nothing moves.
   for_each_range<Parallel>(n, [&](std::size_t first_row, std::size_t last_row) {
     for(std::size_t u = first_row; u < last_row; ++u) {
       const auto first = target.begin() + std::ptrdiff_t(row[u]), last = target.begin() + std::ptrdiff_t(row[u + 1]);
       std::sort(first, last);
-      length[u] = Id(std::unique(first, last) - first);
+      std::fill(std::unique(first, last), last, Id(no_number));
     }
   });
   std::size_t out = 0;
   for(std::size_t u = 0; u < n; ++u) {
     const std::size_t begin = row[u];
+    std::size_t end = row[u + 1];
+    while(end > begin && target[end - 1] == no_number)
+      --end;
     if(begin != out)
-      std::copy(target.begin() + std::ptrdiff_t(begin), target.begin() + std::ptrdiff_t(begin + length[u]),
+      std::copy(target.begin() + std::ptrdiff_t(begin), target.begin() + std::ptrdiff_t(end),
                 target.begin() + std::ptrdiff_t(out));
     row[u] = out;
-    out += length[u];
+    out += end - begin;
   }
   row[n] = out;
   target.resize(out);
