@@ -248,6 +248,34 @@ TEST_CASE("parallel tensors: the same on 1, 2 and 4 threads, and every invariant
   check_invariants(cube.points, cube_edges, input, two, 1.5);
 }
 
+TEST_CASE("a diagonal field on a random numbering: the axes at the same time, the serial result")
+{
+  // The blocks' vertices are scattered through the numbers, so the axes are
+  // graded at the same time, each by the sequential Dijkstra: the serial
+  // result and visit count, on any number of threads.
+  const Shuffled_delaunay d(20000, 23);
+  const Cube_mesh cube(40);
+  const auto cube_np = MG::parameters::gradation_ratio(1.5);
+  const MG::internal::Graph_snapshot<Cube_mesh, decltype(cube_np)> cube_snapshot(cube, cube_np, "test");
+  CHECK(MG::internal::Vertex_blocks(cube_snapshot.graph).numbering_follows_blocks());
+  const auto np = MG::parameters::vertex_point_map(graph_helpers::point_map(d.points, d.g)).gradation_ratio(1.5);
+  const MG::internal::Graph_snapshot<graph_helpers::Graph, decltype(np)> snapshot(d.g, np, "test");
+  CHECK(!MG::internal::Vertex_blocks(snapshot.graph).numbering_follows_blocks());
+  std::vector<Metric> input;
+  for(const auto& p : d.points)
+    input.push_back(diagonal_metric(example_1_sizes(Cube_mesh::Point(p.x(), p.y(), p.z()))));
+  Tensor_run serial{input, {}}, one{input, {}}, two{input, {}};
+  serial.report = MG::grade_metric_field(d.g, graph_helpers::vector_map(serial.M, d.g), np);
+  for(Tensor_run* run : {&one, &two})
+    run->report = on_threads(run == &one ? 1 : 2, [&] {
+      return MG::grade_metric_field<CGAL::Parallel_tag>(d.g, graph_helpers::vector_map(run->M, d.g), np);
+    });
+  CHECK(count_differences(serial.M, one.M) == 0 && count_differences(serial.M, two.M) == 0);
+  CHECK(serial.report.modified_vertices > input.size() / 10);
+  CHECK(serial.report.edge_visits == 3 * serial.report.number_of_edges &&
+        one.report.edge_visits == serial.report.edge_visits && two.report.edge_visits == serial.report.edge_visits);
+}
+
 TEST_CASE("parallel tensors on random ellipsoids and a random numbering")
 {
   const Shuffled_delaunay d(20000, 21);

@@ -37,6 +37,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -144,6 +145,22 @@ public:
 
   /// The vertices of block `b`, by increasing number.
   const std::vector<std::uint32_t>& members(std::size_t b) const { return members_[b]; }
+
+  /// Whether the numbering follows the blocks: the numbers of each block's
+  /// vertices span at most twice as many numbers as it has vertices, on
+  /// average (a structured grid numbered along the slabs' axis; not a Mesh_3
+  /// triangulation, numbered in insertion order). A block's vertex data then
+  /// fit in a smaller part of the memory.
+  bool numbering_follows_blocks() const
+  {
+    std::size_t span = 0, size = 0;
+    for(const std::vector<std::uint32_t>& m : members_)
+      if(!m.empty()) {
+        span += std::size_t(m.back() - m.front()) + 1;
+        size += m.size();
+      }
+    return span <= 2 * size;
+  }
 
   /// The scopes of phase 0 (insides), 1 (even seams), 2 (odd seams), 3 (rest).
   std::vector<std::size_t> scopes_of_phase(int phase) const
@@ -276,7 +293,12 @@ class Parallel_size_grading
 {
 public:
   explicit Parallel_size_grading(const Edge_graph<Dimension>& graph)
-    : graph_(graph), blocks_(graph), ends_(blocks_.number_of_scopes())
+    : Parallel_size_grading(graph, Vertex_blocks(graph))
+  {}
+
+  /// With the blocks of `graph`, already built.
+  Parallel_size_grading(const Edge_graph<Dimension>& graph, Vertex_blocks&& blocks)
+    : graph_(graph), blocks_(std::move(blocks)), ends_(blocks_.number_of_scopes())
   {
     // The vertices with an arc in each seam and in the rest: a block's inside
     // has all the block's vertices, a seam only those along the cut. Each

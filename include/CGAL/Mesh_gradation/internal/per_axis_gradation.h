@@ -185,9 +185,15 @@ private:
 };
 
 /// Grades a diagonal field in place: on each axis, the sizes by the exact
-/// Dijkstra, from `seeds` (empty: every vertex). With `Parallel`, each axis
-/// is graded by the parallel Dijkstra, which gives the same sizes bit for bit
-/// (d axes at the same time on fewer cores would leave cores idle at the end).
+/// Dijkstra, from `seeds` (empty: every vertex). With `Parallel`, either each
+/// axis is graded by the parallel Dijkstra, one after the other, or the axes
+/// are graded at the same time, each by the sequential Dijkstra; both give the
+/// sequential sizes bit for bit. The first gains where the numbering follows
+/// the blocks (their smaller working sets: 2.6 times faster than sequential on
+/// the million-vertex cube), the second elsewhere: its rounds examine twice the
+/// arcs, which on the Mesh_3 elephant (numbered in insertion order) made the
+/// first 1.3 to 1.5 times slower than sequential; d axes at the same time on
+/// fewer cores leave a core idle at the end.
 /// Returns the edge visits: one per two arcs examined, so a full sequential
 /// grading visits each edge d times (once per axis).
 template <bool Parallel, int D, class GrowthRate>
@@ -195,16 +201,27 @@ std::size_t grade_per_axis(const Edge_graph<D>& graph, const GrowthRate& rate,
                            const std::vector<unsigned char>& frozen, const std::vector<unsigned char>& seeds,
                            Axis_sizes<D>& field)
 {
-  std::size_t arcs = 0;
+  std::array<std::size_t, D> arcs{};
+  const auto grade_axis = [&](std::size_t k) {
+    arcs[k] = grade_sizes_exactly(graph, rate, frozen, field.size[k], seeds);
+  };
   if constexpr(Parallel) {
-    const Parallel_size_grading<D> grade_in_parallel(graph);
-    for(std::size_t k = 0; k < D; ++k)
-      arcs += grade_in_parallel(rate, frozen, field.size[k], seeds);
+    Vertex_blocks blocks(graph);
+    if(blocks.numbering_follows_blocks()) {
+      const Parallel_size_grading<D> grade_in_parallel(graph, std::move(blocks));
+      for(std::size_t k = 0; k < D; ++k)
+        arcs[k] = grade_in_parallel(rate, frozen, field.size[k], seeds);
+    } else {
+      for_each_index_in_parallel(D, grade_axis);
+    }
   } else {
     for(std::size_t k = 0; k < D; ++k)
-      arcs += grade_sizes_exactly(graph, rate, frozen, field.size[k], seeds);
+      grade_axis(k);
   }
-  return arcs / 2;
+  std::size_t total = 0;
+  for(const std::size_t a : arcs)
+    total += a;
+  return total / 2;
 }
 
 } // namespace internal
