@@ -224,8 +224,8 @@ by axis, by the algorithm of `grade_size_field()` (section \ref MGDiagonal): the
 
 \returns a `Gradation_report`: `converged` is `false` if the visit cap stopped the run or if
          edges stalled (`stalled_edges`); `edge_visits` counts the queue visits (for a diagonal
-         field graded axis by axis, each edge once per axis; more in parallel, whose rounds
-         may examine an edge again).
+         field graded axis by axis, each edge once per axis; possibly more in parallel, whose
+         rounds may examine an edge again: section \ref MGParallel).
 \throws Invalid_input_error for a tensor that is not valid for the kernel (finite, symmetric
         within \f$ 10^{-10} \f$ relative, positive definite, eigenvalues in range), an
         `isotropy_tolerance` outside \f$ [10^{-12}, 10^{-5}] \f$, a graded tensor that is not
@@ -327,7 +327,7 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
       while(i < seen && !first.compare_exchange_weak(seen, i)) {
       }
     };
-    internal::for_each_range_in_parallel(n, [&](std::size_t begin, std::size_t end) {
+    internal::for_each_range_in_parallel(validate || per_axis ? n : 0, [&](std::size_t begin, std::size_t end) {
       for(std::size_t i = begin; i < end && i < first_invalid.load(); ++i) {
         const Metric M = get(metrics, snapshot.vertices[i]);
         if(validate && !kernel.check(M).empty())

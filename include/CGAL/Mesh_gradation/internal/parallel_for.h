@@ -1,9 +1,10 @@
 // Copyright (c) 2026 The Mesh_gradation authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The three loop shapes the parallel code needs, on TBB when it is linked
-// (CGAL_LINKED_WITH_TBB) and sequential otherwise, so that callers need no
-// #ifdef of their own.
+// The loop shapes the parallel code needs: over indices, over ranges of
+// vertices, and two calls at once. On TBB when it is linked
+// (CGAL_LINKED_WITH_TBB), sequential otherwise, so that callers need no #ifdef
+// of their own.
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_PARALLEL_FOR_H
 #define CGAL_MESH_GRADATION_INTERNAL_PARALLEL_FOR_H
