@@ -189,11 +189,12 @@ private:
 /// axis is graded by the parallel Dijkstra, one after the other, or the axes
 /// are graded at the same time, each by the sequential Dijkstra; both give the
 /// sequential sizes bit for bit. The first gains where the numbering follows
-/// the blocks (their smaller working sets: 2.6 times faster than sequential on
-/// the million-vertex cube), the second elsewhere: its rounds examine twice the
-/// arcs, which on the Mesh_3 elephant (numbered in insertion order) made the
-/// first 1.3 to 1.5 times slower than sequential; d axes at the same time on
-/// fewer cores leave a core idle at the end.
+/// the blocks (their smaller working sets: the grading alone 2.6 times faster
+/// than sequential on the million-vertex cube), the second elsewhere: there the
+/// first's rounds examine twice the arcs, which on the Mesh_3 elephant
+/// (numbered in insertion order) made the whole call 1.3 to 1.5 times slower
+/// than sequential; d axes at the same time on fewer cores leave a core idle
+/// at the end.
 /// Returns the edge visits: one per two arcs examined, so a full sequential
 /// grading visits each edge d times (once per axis).
 template <bool Parallel, int D, class GrowthRate>
