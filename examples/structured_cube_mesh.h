@@ -15,6 +15,7 @@
 #include <CGAL/Simple_cartesian.h>
 
 #include <boost/property_map/property_map.hpp>
+#include <boost/range/irange.hpp>
 
 #include <Eigen/Dense>
 
@@ -63,12 +64,11 @@ template <>
 struct Gradation_graph_traits<Cube_mesh>
 {
   typedef std::size_t vertex_descriptor;
-  static std::vector<std::size_t> vertices(const Cube_mesh& m)
+  // A range of numbers, not a vector of them: a million-vertex vector, built
+  // at each call, cost 20-45 ms of page faults per gradation call.
+  static boost::integer_range<std::size_t> vertices(const Cube_mesh& m)
   {
-    std::vector<std::size_t> all(m.points.size());
-    for(std::size_t i = 0; i < all.size(); ++i)
-      all[i] = i;
-    return all;
+    return boost::irange(std::size_t(0), m.points.size());
   }
   template <class F>
   static void for_each_edge(const Cube_mesh& m, F&& f)

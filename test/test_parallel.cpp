@@ -29,8 +29,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <numeric>
 #include <random>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -477,6 +479,33 @@ TEST_CASE("tensors read on several threads: the first bad vertex, and the switch
     grade_tensors_in_parallel(cube, late, MG::parameters::gradation_ratio(1.5).gradation_law(Worklist_seed_law()), 2);
   CHECK(count_differences(seed_law.M, worklist_law.M) == 0 && seed_law.report.modified_vertices > 0);
   CHECK(seed_law.report.edge_visits == worklist_law.report.edge_visits);
+}
+
+TEST_CASE("points read on several threads: the error names the first non-finite one")
+{
+  Cube_mesh cube(40); // 68 921 vertices: many ranges of the parallel read
+  const double nan = std::nan("");
+  cube.points[60000] = Cube_mesh::Point(nan, 0, 0);
+  cube.points[30000] = Cube_mesh::Point(0, std::numeric_limits<double>::infinity(), 0);
+  cube.points[45000] = Cube_mesh::Point(0, 0, nan);
+  const std::vector<double> input(cube.points.size(), 0.1);
+  const auto first_error = [&](auto parallel) {
+    std::vector<double> sizes = input;
+    const auto map = boost::make_iterator_property_map(sizes.begin(), boost::typed_identity_property_map<std::size_t>());
+    std::size_t vertex = MG::Invalid_input_error::no_vertex;
+    try {
+      if constexpr(decltype(parallel)::value)
+        on_threads(2, [&] { return MG::grade_size_field<CGAL::Parallel_tag>(cube, map); });
+      else
+        MG::grade_size_field(cube, map);
+    } catch(const MG::Invalid_input_error& e) {
+      vertex = e.parameter() == "vertex_point_map" ? e.vertex_index() : MG::Invalid_input_error::no_vertex - 1;
+    }
+    CHECK(sizes == input);
+    return vertex;
+  };
+  CHECK(first_error(std::false_type()) == 30000);
+  CHECK(first_error(std::true_type()) == 30000);
 }
 
 TEST_MAIN()

@@ -17,6 +17,7 @@
 #include <CGAL/Mesh_gradation/internal/error_messages.h>
 #include <CGAL/Mesh_gradation/internal/exact_size_gradation.h>
 #include <CGAL/Mesh_gradation/internal/huge_pages.h>
+#include <CGAL/Mesh_gradation/internal/parallel_for.h>
 #include <CGAL/Mesh_gradation/internal/parallel_gradation.h>
 #include <CGAL/Mesh_gradation/internal/per_axis_gradation.h>
 #include <CGAL/Mesh_gradation/internal/worklist_gradation.h>
@@ -70,10 +71,11 @@ by axis, by the algorithm of `grade_size_field()` (section \ref MGDiagonal): the
         another order, which depends only on the points: its result is
         deterministic (independent of the number of threads and of the scheduling) and meets
         the same invariants, but for general tensors it may differ from the sequential result
-        (user manual, section \ref MGParallel). It also reads and checks the tensors on
-        several threads: `get()` of the metric map, and the kernel's and the law's member
-        functions, may be called from several threads at once (for different vertices); `put()`
-        and the visitor's hooks are only called from the calling thread.
+        (user manual, section \ref MGParallel). It also reads the points and reads and checks
+        the tensors on several threads: `get()` of the point and metric maps, and the kernel's
+        and the law's member functions, may be called from several threads at once (for
+        different vertices); `put()` and the visitor's hooks are only called from the calling
+        thread.
 \tparam Graph as for `grade_size_field()`.
 \tparam MetricMap a model of `ReadWritePropertyMap` from the vertex descriptor to the
         kernel's `Metric` (or a type that converts to it); with the default kernel
@@ -322,18 +324,13 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
     if(per_axis)
       axes.resize(n);
     std::atomic<std::size_t> first_invalid(none), first_not_diagonal(none);
-    const auto lower = [](std::atomic<std::size_t>& first, std::size_t i) {
-      std::size_t seen = first.load();
-      while(i < seen && !first.compare_exchange_weak(seen, i)) {
-      }
-    };
     internal::for_each_range_in_parallel(validate || per_axis ? n : 0, [&](std::size_t begin, std::size_t end) {
       for(std::size_t i = begin; i < end && i < first_invalid.load(); ++i) {
         const Metric M = get(metrics, snapshot.vertices[i]);
         if(validate && !kernel.check(M).empty())
-          lower(first_invalid, i);
+          internal::keep_smallest(first_invalid, i);
         else if(per_axis && i < first_not_diagonal.load() && !axes.set(i, kernel, symmetric(M)))
-          lower(first_not_diagonal, i);
+          internal::keep_smallest(first_not_diagonal, i);
       }
     });
     if(first_invalid != none) {

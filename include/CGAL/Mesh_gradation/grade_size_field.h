@@ -48,7 +48,10 @@ on any order (user manual, section \ref MGScalar).
         `grade_size_field<CGAL::Parallel_tag>(g, sizes, np)`. A parallel run needs \tbb
         (`CGAL_LINKED_WITH_TBB`; `CGAL::Parallel_tag` without it does not compile,
         `CGAL::Parallel_if_available_tag` then runs sequentially). Its result equals the
-        sequential one bit for bit (user manual, section \ref MGParallel).
+        sequential one bit for bit (user manual, section \ref MGParallel). It reads the points
+        on several threads: `get()` of the point map may be called from several threads at
+        once (for different vertices); `put()` and the visitor's hooks are only called from the
+        calling thread.
 \tparam Graph a type with a model of `GradationGraphTraits`: any graph with
         Boost graph traits, a CGAL 3D triangulation, a `Mesh_complex_3_in_triangulation_3`,
         an `IO::Medit_mesh`, or a user type with a specialization of `Gradation_graph_traits`.

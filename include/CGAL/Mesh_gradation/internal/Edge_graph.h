@@ -15,6 +15,8 @@
 #ifndef CGAL_MESH_GRADATION_INTERNAL_EDGE_GRAPH_H
 #define CGAL_MESH_GRADATION_INTERNAL_EDGE_GRAPH_H
 
+#include <CGAL/Mesh_gradation/internal/huge_pages.h>
+
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -32,9 +34,9 @@ struct Edge_graph
   static constexpr int dimension = Dimension;
 
   /// arcs of vertex u: [row_begin[u], row_begin[u+1])
-  std::vector<std::size_t> row_begin{0};
-  std::vector<Vertex_id> arc_target;
-  std::vector<std::array<double, Dimension> > position;
+  Mapped_vector<std::size_t> row_begin{0};
+  Mapped_vector<Vertex_id> arc_target;
+  Mapped_vector<std::array<double, Dimension> > position;
 
   std::size_t number_of_vertices() const { return row_begin.size() - 1; }
   std::size_t number_of_arcs() const { return arc_target.size(); }

@@ -73,7 +73,7 @@ struct Graph_snapshot
   static constexpr int dimension = Parameters::dimension;
 
   Edge_graph<dimension> graph;
-  std::vector<vertex_descriptor> vertices;
+  Mapped_vector<vertex_descriptor> vertices;
 
   Graph_snapshot(const Graph& g, const NamedParameters& np, const char* function_name)
   {

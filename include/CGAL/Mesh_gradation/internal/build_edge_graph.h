@@ -4,8 +4,8 @@
 // Takes the snapshot (Edge_graph) of any graph that has a model of
 // GradationGraphTraits: one pass over the vertices, one over the edges, then
 // compressed rows sorted by neighbour number, without duplicate edges or loops.
-// Lengths are not stored (see Edge_graph.h). In a parallel call, the rows
-// are sorted on several threads, with the same result.
+// Lengths are not stored (see Edge_graph.h). In a parallel call, the points
+// are read and the rows sorted on several threads, with the same result.
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_BUILD_EDGE_GRAPH_H
 #define CGAL_MESH_GRADATION_INTERNAL_BUILD_EDGE_GRAPH_H
@@ -21,6 +21,7 @@
 #include <boost/property_map/property_map.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <iterator>
@@ -33,14 +34,14 @@ namespace CGAL {
 namespace Mesh_gradation {
 namespace internal {
 
-/// Fills `graph` and `vertex_list` (the descriptors, by number). The edges
-/// are read on the calling thread; with `Parallel`, the rows are then sorted
-/// on several.
+/// Fills `graph` and `vertex_list` (the descriptors, by number). The vertices
+/// and edges are enumerated on the calling thread; with `Parallel`, the
+/// points are read and the rows sorted on several.
 template <int Dimension, class Traits, bool Parallel, class Graph, class VertexPointMap, class GeomTraits,
           class Numbering>
 void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTraits& gt,
                       Numbering& numbering, const char* function_name,
-                      std::vector<typename Traits::vertex_descriptor>& vertex_list,
+                      Mapped_vector<typename Traits::vertex_descriptor>& vertex_list,
                       Edge_graph<Dimension>& graph)
 {
   typedef Metric_geometry<Dimension> Geometry;
@@ -64,16 +65,28 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
       throw Invalid_input_error(std::string(function_name) +
                                   ": more than 2^32 - 1 vertices are not supported",
                                 "graph");
-    const auto xyz = Geometry::coordinates(Geometry::bare_point(gt, get(vpm, v)));
-    for(double c : xyz)
-      if(!std::isfinite(c))
-        throw Invalid_input_error(std::string(function_name) + ": " +
-                                    describe_vertex(number, xyz) +
-                                    " has a non-finite coordinate (vertex_point_map)",
-                                  "vertex_point_map", number, {xyz.begin(), xyz.end()});
     numbering.insert(v, Id(number));
     vertex_list.push_back(v);
-    graph.position.push_back(xyz);
+  }
+  const std::size_t n = vertex_list.size();
+  // The coordinates, on several threads with `Parallel` (the point map is
+  // only read), into storage that resize() leaves unwritten. An error names
+  // the first vertex by number, as one pass would.
+  graph.position.resize(n);
+  std::atomic<std::size_t> first_not_finite(n);
+  for_each_range<Parallel>(n, [&](std::size_t begin, std::size_t end) {
+    for(std::size_t i = begin; i < end; ++i) {
+      const auto xyz = Geometry::coordinates(Geometry::bare_point(gt, get(vpm, vertex_list[i])));
+      graph.position[i] = xyz;
+      if(!std::all_of(xyz.begin(), xyz.end(), [](double c) { return std::isfinite(c); }))
+        keep_smallest(first_not_finite, i);
+    }
+  });
+  if(first_not_finite < n) {
+    const auto& xyz = graph.position[first_not_finite];
+    throw Invalid_input_error(std::string(function_name) + ": " + describe_vertex(first_not_finite, xyz) +
+                                " has a non-finite coordinate (vertex_point_map)",
+                              "vertex_point_map", first_not_finite, {xyz.begin(), xyz.end()});
   }
   const std::uint32_t duplicate = numbering.finish();
   if(duplicate != no_number) {
@@ -86,7 +99,6 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
                                 describe_vertex(duplicate, xyz) + " twice among its vertices",
                               "graph", duplicate, {xyz.begin(), xyz.end()});
   }
-  const std::size_t n = vertex_list.size();
 
   // Edges, as pairs of numbers, and the degrees; loops dropped. (Volume
   // meshes have about 7 edges per vertex; reserving address space only costs
@@ -95,7 +107,7 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   // is written once and no scratch array is kept that can be avoided.
   std::vector<std::pair<Id, Id>, Mapped_allocator<std::pair<Id, Id> > > pairs; // freed before the end
   reserve_on_huge_pages(pairs, 8 * n);
-  std::vector<std::size_t>& row = graph.row_begin;
+  auto& row = graph.row_begin;
   assign_on_huge_pages(row, n + 1, std::size_t(0));
   Traits::for_each_edge(g, [&](const auto& a, const auto& b) {
     const Id u = numbering.find(a), v = numbering.find(b);
@@ -119,8 +131,8 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   // meshes enumerate edges nearly sorted, and sorting a sorted row is free.
   for(std::size_t i = 0; i < n; ++i)
     row[i + 1] += row[i];
-  std::vector<Id> target;
-  assign_on_huge_pages(target, row[n], Id(0));
+  Mapped_vector<Id> target;
+  target.resize(row[n]); // unwritten: the loop below writes each entry once
   for(auto e = pairs.rbegin(); e != pairs.rend(); ++e) {
     target[--row[e->second + 1]] = e->first;
     target[--row[e->first + 1]] = e->second;

@@ -22,6 +22,7 @@
 #define CGAL_MESH_GRADATION_INTERNAL_EXACT_SIZE_GRADATION_H
 
 #include <CGAL/Mesh_gradation/internal/Edge_graph.h>
+#include <CGAL/Mesh_gradation/internal/huge_pages.h>
 
 #include <CGAL/assertions.h>
 
@@ -115,7 +116,8 @@ public:
   /// `sizes`: the current size of each vertex, all finite and >= 0; push a
   /// vertex after lowering its size. `smallest`: at most the size of every
   /// vertex pushed first.
-  Size_queue(const std::vector<double>& sizes, double smallest)
+  template <class Sizes>
+  Size_queue(const Sizes& sizes, double smallest)
     : size_(sizes.data()), settled_((sizes.size() + 63) / 64, 0), last_(key(smallest))
   {}
 
@@ -164,7 +166,7 @@ public:
   /// (structured meshes have long ones), or `none`. Only a prefetch hint.
   Id ahead(std::size_t k) const
   {
-    const std::vector<Id>& b = bucket_[0];
+    const Bucket& b = bucket_[0];
     return below_.empty() && b.size() > k ? b[b.size() - 1 - k] : none;
   }
 
@@ -174,6 +176,9 @@ private:
     std::uint64_t key;
     Id vertex;
   };
+  // Mapped: a bucket that grows to megabytes (the seeds of a million-vertex
+  // grading start in one or two) takes huge pages, not 4 KiB faults.
+  typedef Mapped_vector<Id> Bucket;
   struct Later
   {
     bool operator()(const Entry& a, const Entry& b) const { return a.key > b.key; }
@@ -198,7 +203,7 @@ private:
     if(!bucket_[0].empty())
       return true;
     for(int i = 1; i < 65; ++i) {
-      std::vector<Id>& b = bucket_[i];
+      Bucket& b = bucket_[i];
       if(b.empty())
         continue;
       // Drop the settled copies (their sizes may be below last_), then move
@@ -225,7 +230,7 @@ private:
   const double* size_;
   std::vector<std::uint64_t> settled_; // one bit per vertex
   std::uint64_t last_ = 0;
-  std::array<std::vector<Id>, 65> bucket_;
+  std::array<Bucket, 65> bucket_;
   std::vector<Entry> below_;
 };
 
@@ -233,9 +238,9 @@ private:
 /// arcs (u, v) that `in_scope(u, v)` accepts (a parallel run gives each
 /// thread its own part of the graph); `on_lowered(v)` is told of every
 /// vertex whose size drops. Returns the number of arcs examined.
-template <int Dimension, class GrowthRate, class Seeds, class InScope, class OnLowered>
+template <int Dimension, class GrowthRate, class Sizes, class Seeds, class InScope, class OnLowered>
 std::size_t grade_sizes_from(const Edge_graph<Dimension>& graph, const GrowthRate& rate,
-                             const std::vector<unsigned char>& frozen, std::vector<double>& h,
+                             const std::vector<unsigned char>& frozen, Sizes& h,
                              const Seeds& for_each_seed, const InScope& in_scope,
                              const OnLowered& on_lowered)
 {
@@ -293,15 +298,16 @@ std::size_t grade_sizes_from(const Edge_graph<Dimension>& graph, const GrowthRat
   return visits;
 }
 
-/// Grades `h` in place; `frozen` is empty or holds one flag per vertex.
+/// Grades `h` (a vector of doubles, one per vertex) in place; `frozen` is
+/// empty or holds one flag per vertex.
 /// Sizes must be finite and >= 0, growth rates >= 0. `seeds` empty: every
 /// vertex is a source; else only the flagged ones are, for a field that is
 /// graded except around them (local regrading: the work is then proportional
 /// to the region whose sizes shrink).
 /// Returns the number of arcs examined (each edge once from each end).
-template <int Dimension, class GrowthRate>
+template <int Dimension, class GrowthRate, class Sizes>
 std::size_t grade_sizes_exactly(const Edge_graph<Dimension>& graph, const GrowthRate& rate,
-                                const std::vector<unsigned char>& frozen, std::vector<double>& h,
+                                const std::vector<unsigned char>& frozen, Sizes& h,
                                 const std::vector<unsigned char>& seeds = {})
 {
   const std::size_t n = graph.number_of_vertices();

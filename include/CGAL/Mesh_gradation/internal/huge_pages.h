@@ -15,6 +15,14 @@
 // do not reuse (31 MiB on a million-point Delaunay mesh). Mapped_allocator maps
 // such arrays from the kernel and unmaps them when they are freed.
 // CGAL_MESH_GRADATION_NO_HUGE_PAGES also turns the mapping off (operator new).
+//
+// The snapshot's arrays, the sizes and the queues of the Dijkstra are
+// Mapped_vector's: from 2 MiB they are mapped whole 2 MiB pages at a time
+// (heap arrays, and mappings of other lengths, are not aligned to them, and
+// their ends fault in 4 KiB at a time), and resize() writes nothing, so that
+// the loop that fills an array is its first touch, not a zero-fill before it.
+// On a million-vertex cube, a parallel call went from about 8000 faults to
+// 1200 (benchmark/README.md).
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_HUGE_PAGES_H
 #define CGAL_MESH_GRADATION_INTERNAL_HUGE_PAGES_H
@@ -23,6 +31,8 @@
 #include <cstdint>
 #include <iterator>
 #include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #if defined(__linux__) && !defined(CGAL_MESH_GRADATION_NO_HUGE_PAGES)
@@ -35,11 +45,11 @@ namespace internal {
 
 /// Asks the kernel to back the whole 4 KiB pages of [p, p + bytes) with huge
 /// pages when they are first touched. Only a hint: without effect off Linux,
-/// for arrays under 4 MiB, or where the kernel declines.
+/// for arrays under 2 MiB, or where the kernel declines.
 inline void advise_huge_pages(const void* p, std::size_t bytes)
 {
 #if defined(__linux__) && defined(MADV_HUGEPAGE) && !defined(CGAL_MESH_GRADATION_NO_HUGE_PAGES)
-  constexpr std::uintptr_t page = 4096, smallest = std::uintptr_t(4) << 20;
+  constexpr std::uintptr_t page = 4096, smallest = std::uintptr_t(2) << 20;
   if(bytes < smallest)
     return;
   const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + page - 1) & ~(page - 1);
@@ -75,9 +85,12 @@ void assign_on_huge_pages(std::vector<T, Allocator>& v, std::size_t n, const T& 
   v.assign(n, value);
 }
 
-/// A standard allocator whose arrays of 4 MiB or more are mapped from the
+/// A standard allocator whose arrays of 2 MiB or more are mapped from the
 /// kernel (and advised for huge pages), and unmapped when freed, on Linux;
-/// `operator new` elsewhere and for smaller arrays.
+/// `operator new` elsewhere and for smaller arrays. A mapping's length is a
+/// whole number of 2 MiB pages, which Linux then aligns to them: otherwise
+/// the unaligned head and tail of every array fault in 4 KiB at a time (8000
+/// faults, 13 us each, in a parallel call on a million vertices).
 template <class T>
 struct Mapped_allocator
 {
@@ -94,10 +107,10 @@ struct Mapped_allocator
       throw std::bad_array_new_length();
 #if defined(__linux__) && !defined(CGAL_MESH_GRADATION_NO_HUGE_PAGES)
     if(is_mapped(n)) {
-      void* p = mmap(nullptr, n * sizeof(T), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+      void* p = mmap(nullptr, mapped_bytes(n), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
       if(p == MAP_FAILED)
         throw std::bad_alloc();
-      advise_huge_pages(p, n * sizeof(T));
+      advise_huge_pages(p, mapped_bytes(n));
       return static_cast<T*>(p);
     }
 #endif
@@ -108,12 +121,25 @@ struct Mapped_allocator
   {
 #if defined(__linux__) && !defined(CGAL_MESH_GRADATION_NO_HUGE_PAGES)
     if(is_mapped(n)) {
-      (void)munmap(p, n * sizeof(T));
+      (void)munmap(p, mapped_bytes(n));
       return;
     }
 #endif
     ::operator delete(p);
     (void)n;
+  }
+
+  /// Construction without a value default-initialises: trivial elements are
+  /// left unwritten, so that `resize()` touches no page.
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible<U>::value)
+  {
+    ::new(static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args)
+  {
+    ::new(static_cast<void*>(p)) U(std::forward<Args>(args)...);
   }
 
   template <class U>
@@ -128,8 +154,20 @@ struct Mapped_allocator
   }
 
 private:
-  static bool is_mapped(std::size_t n) { return n * sizeof(T) >= (std::size_t(4) << 20); }
+  static bool is_mapped(std::size_t n) { return n * sizeof(T) >= (std::size_t(2) << 20); }
+  static std::size_t mapped_bytes(std::size_t n)
+  {
+    constexpr std::size_t huge_page = std::size_t(2) << 20;
+    return (n * sizeof(T) + huge_page - 1) / huge_page * huge_page;
+  }
 };
+
+/// A vector on Mapped_allocator: `resize()` leaves trivial elements unwritten,
+/// so that the loop that fills them is their first touch. Every element must
+/// be written before it is read; `assign()`, `push_back()` and the rest are
+/// those of `std::vector`.
+template <class T>
+using Mapped_vector = std::vector<T, Mapped_allocator<T> >;
 
 } // namespace internal
 } // namespace Mesh_gradation

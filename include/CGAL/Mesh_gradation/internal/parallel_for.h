@@ -2,9 +2,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The loop shapes the parallel code needs: over indices, over ranges of
-// vertices, and two calls at once. On TBB when it is linked
-// (CGAL_LINKED_WITH_TBB), sequential otherwise, so that callers need no #ifdef
-// of their own.
+// vertices, and two calls at once; and the first index a loop found wrong.
+// On TBB when it is linked (CGAL_LINKED_WITH_TBB), sequential otherwise, so
+// that callers need no #ifdef of their own.
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_PARALLEL_FOR_H
 #define CGAL_MESH_GRADATION_INTERNAL_PARALLEL_FOR_H
@@ -15,6 +15,7 @@
 #include <tbb/parallel_invoke.h>
 #endif
 
+#include <atomic>
 #include <cstddef>
 
 namespace CGAL {
@@ -60,6 +61,16 @@ void invoke_in_parallel(const F& f, const G& g)
   f();
   g();
 #endif
+}
+
+/// Lowers `first` to `i` if `i` is smaller: loops on several threads keep
+/// the first index where something is wrong, so that the error they report
+/// is the one a sequential loop reports.
+inline void keep_smallest(std::atomic<std::size_t>& first, std::size_t i)
+{
+  std::size_t seen = first.load();
+  while(i < seen && !first.compare_exchange_weak(seen, i)) {
+  }
 }
 
 /// for_each_range_in_parallel() if `Parallel`, else one call f(0, k).

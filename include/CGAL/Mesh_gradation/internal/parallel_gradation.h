@@ -59,7 +59,7 @@ constexpr bool parallel_traversal()
 /// elements) for k in (first, last), where [q(first), q(last)) holds the
 /// elements of those ranks, in any order (they are reordered). Halves of the
 /// range run at the same time; each bound is read before its halves move it.
-inline void find_quantiles(std::vector<double>& x, std::size_t count, std::size_t first, std::size_t last,
+inline void find_quantiles(Mapped_vector<double>& x, std::size_t count, std::size_t first, std::size_t last,
                            std::vector<double>& bound)
 {
   if(last - first < 2)
@@ -82,6 +82,18 @@ inline void find_quantiles(std::vector<double>& x, std::size_t count, std::size_
 class Vertex_blocks
 {
 public:
+  /// A block's vertices, as a range of numbers.
+  class Vertex_range
+  {
+  public:
+    Vertex_range(const std::uint32_t* first, const std::uint32_t* last) : first_(first), last_(last) {}
+    const std::uint32_t* begin() const { return first_; }
+    const std::uint32_t* end() const { return last_; }
+
+  private:
+    const std::uint32_t *first_, *last_;
+  };
+
   // At most 16 blocks (enough work per phase for a few threads, few seams),
   // of at least 8192 vertices.
   static constexpr std::size_t maximum_count = 16;
@@ -95,7 +107,7 @@ public:
 
   template <int Dimension>
   explicit Vertex_blocks(const Edge_graph<Dimension>& g)
-    : count_(count_for(g.number_of_vertices())), block_(g.number_of_vertices(), 0), members_(count_)
+    : count_(count_for(g.number_of_vertices())), block_(g.number_of_vertices(), 0), member_begin_(count_ + 1, 0)
   {
     const std::size_t n = g.number_of_vertices();
     if(count_ > 1) {
@@ -113,10 +125,12 @@ public:
           axis = i;
         }
       }
-      std::vector<double> x;
-      assign_on_huge_pages(x, n, 0.);
-      for(std::size_t v = 0; v < n; ++v)
-        x[v] = g.position[v][std::size_t(axis)];
+      Mapped_vector<double> x;
+      x.resize(n); // unwritten: filled on several threads
+      for_each_range_in_parallel(n, [&](std::size_t begin, std::size_t end) {
+        for(std::size_t v = begin; v < end; ++v)
+          x[v] = g.position[v][std::size_t(axis)];
+      });
       std::vector<double> bounds(count_ - 1);
       find_quantiles(x, count_, 0, count_, bounds);
       for_each_range_in_parallel(n, [&](std::size_t begin, std::size_t end) {
@@ -126,8 +140,16 @@ public:
                                                  bounds.begin());
       });
     }
+    // The members, block after block, in one array (on huge pages: 16 lists
+    // of 64K vertices faulted theirs in 4 KiB at a time, 15 ms on the cube).
     for(std::size_t v = 0; v < n; ++v)
-      members_[block_[v]].push_back(std::uint32_t(v));
+      ++member_begin_[block_[v] + 1];
+    for(std::size_t b = 0; b < count_; ++b)
+      member_begin_[b + 1] += member_begin_[b];
+    std::vector<std::size_t> next(member_begin_.begin(), member_begin_.end() - 1);
+    members_.resize(n);
+    for(std::size_t v = 0; v < n; ++v)
+      members_[next[block_[v]]++] = std::uint32_t(v);
   }
 
   std::size_t count() const { return count_; }
@@ -144,7 +166,10 @@ public:
   }
 
   /// The vertices of block `b`, by increasing number.
-  const std::vector<std::uint32_t>& members(std::size_t b) const { return members_[b]; }
+  Vertex_range members(std::size_t b) const
+  {
+    return {members_.data() + member_begin_[b], members_.data() + member_begin_[b + 1]};
+  }
 
   /// Whether the numbering follows the blocks: the numbers of each block's
   /// vertices span at most twice as many numbers as it has vertices, on
@@ -154,11 +179,13 @@ public:
   bool numbering_follows_blocks() const
   {
     std::size_t span = 0, size = 0;
-    for(const std::vector<std::uint32_t>& m : members_)
-      if(!m.empty()) {
-        span += std::size_t(m.back() - m.front()) + 1;
-        size += m.size();
+    for(std::size_t b = 0; b < count_; ++b) {
+      const Vertex_range m = members(b);
+      if(m.begin() != m.end()) {
+        span += std::size_t(m.end()[-1] - m.begin()[0]) + 1;
+        size += std::size_t(m.end() - m.begin());
       }
+    }
     return span <= 2 * size;
   }
 
@@ -180,7 +207,8 @@ public:
 private:
   std::size_t count_;
   std::vector<unsigned char> block_; // block of each vertex
-  std::vector<std::vector<std::uint32_t> > members_;
+  std::vector<std::size_t> member_begin_; // block b's members: [member_begin_[b], member_begin_[b + 1])
+  Mapped_vector<std::uint32_t> members_;
 };
 
 /// The rounds of phases, for either kind of field. `run_scope(scope, phase_id,
@@ -252,7 +280,7 @@ Worklist_result run_worklist_in_parallel(const Edge_graph<Dimension>& g, const E
   Worklist_state<Law, true> state(n, edges.name_bound());
   // The phase that last changed each vertex (0: the input; -1 for the
   // vertices a local regrading need not look at), and that last ran each scope.
-  std::vector<int> stamp;
+  Mapped_vector<int> stamp;
   assign_on_huge_pages(stamp, n, changed.empty() ? 0 : -1);
   for(std::size_t v = 0; v < changed.size(); ++v)
     if(changed[v])
@@ -339,12 +367,12 @@ public:
   }
 
   /// Grades `h` in place, as grade_sizes_exactly(); returns the arcs examined.
-  template <class GrowthRate>
-  std::size_t operator()(const GrowthRate& rate, const std::vector<unsigned char>& frozen, std::vector<double>& h,
+  template <class GrowthRate, class Sizes>
+  std::size_t operator()(const GrowthRate& rate, const std::vector<unsigned char>& frozen, Sizes& h,
                          const std::vector<unsigned char>& seeds = {}) const
   {
     const std::size_t n = graph_.number_of_vertices();
-    std::vector<int> stamp;
+    Mapped_vector<int> stamp;
     assign_on_huge_pages(stamp, n, seeds.empty() ? 0 : -1);
     for(std::size_t v = 0; v < seeds.size(); ++v)
       if(seeds[v])
@@ -353,8 +381,11 @@ public:
 
     const auto run_scope = [&](std::size_t s, int phase_id, std::size_t, std::size_t& visits, bool&) {
       const int since = last_run[s];
+      const std::vector<std::uint32_t>& ends = ends_[s];
+      const Vertex_blocks::Vertex_range candidates =
+        s < blocks_.count() ? blocks_.members(s) : Vertex_blocks::Vertex_range(ends.data(), ends.data() + ends.size());
       const auto for_each_seed = [&](const auto& f) {
-        for(const std::uint32_t v : s < blocks_.count() ? blocks_.members(s) : ends_[s])
+        for(const std::uint32_t v : candidates)
           if(stamp[v] > since)
             f(v);
       };
@@ -379,9 +410,9 @@ private:
   std::vector<std::vector<std::uint32_t> > ends_;
 };
 
-template <int Dimension, class GrowthRate>
+template <int Dimension, class GrowthRate, class Sizes>
 std::size_t grade_sizes_in_parallel(const Edge_graph<Dimension>& graph, const GrowthRate& rate,
-                                    const std::vector<unsigned char>& frozen, std::vector<double>& h,
+                                    const std::vector<unsigned char>& frozen, Sizes& h,
                                     const std::vector<unsigned char>& seeds = {})
 {
   return Parallel_size_grading<Dimension>(graph)(rate, frozen, h, seeds);

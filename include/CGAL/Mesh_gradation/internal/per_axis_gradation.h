@@ -82,7 +82,7 @@ bool law_grades_per_axis(const Kernel&, const Law& law)
 template <int D>
 struct Axis_sizes
 {
-  std::array<std::vector<double>, D> size;
+  std::array<Mapped_vector<double>, D> size;
 
   /// Room for n vertices, taken at the first push_back() that succeeds: a
   /// field that is not diagonal at its first vertex then costs nothing (the
@@ -105,12 +105,13 @@ struct Axis_sizes
     return true;
   }
 
-  /// Room for the sizes of n vertices, written by set(), which several
-  /// threads may call at once for different vertices.
+  /// Room for the sizes of n vertices, left unwritten for set(), which
+  /// several threads may call at once for different vertices: every vertex
+  /// must be set() before the sizes are read.
   void resize(std::size_t n)
   {
     for(int k = 0; k < D; ++k)
-      assign_on_huge_pages(size[k], n, 0.);
+      size[k].resize(n);
   }
 
   /// Writes the sizes of `M` as those of vertex i, as push_back() appends them.
