@@ -236,9 +236,9 @@ void bench_cube(int n, const Options& o)
       const Timing t_axes = time_runs(o.runs, snap_input, axes, [&](std::vector<Metric>& v) {
         const MG::Eigen_metric_kernel<double, 3> kernel;
         MG::internal::Axis_sizes<3> sizes;
-        sizes.reserve(v.size());
-        for(const Metric& M : v)
-          sizes.push_back(kernel, M);
+        sizes.resize(v.size());
+        for(std::size_t i = 0; i < v.size(); ++i)
+          sizes.set(i, kernel, v[i]);
         MG::internal::grade_per_axis<false>(g, MG::internal::Uniform_growth_rate{beta}, none, none, sizes);
         for(std::size_t i = 0; i < v.size(); ++i)
           v[i] = sizes.graded_metric(kernel, v[i], i, settings.change_tolerance);

@@ -337,7 +337,7 @@ TEST_CASE("arrays on huge pages: the contents of reserve() and assign(), storage
   MG::internal::assign_on_huge_pages(w, 4, 2.); // small: no hint, the same as assign()
   CHECK(w.size() == 4 && std::count(w.begin(), w.end(), 2.) == 4);
 
-  // Mapped_allocator: growth from the heap (small) to mapped arrays (from 4 MiB) keeps every element.
+  // Mapped_allocator: growth from the heap (small) to mapped arrays (from 2 MiB) keeps every element.
   std::vector<std::uint64_t, MG::internal::Mapped_allocator<std::uint64_t> > mapped;
   for(std::uint64_t i = 0; i < (std::uint64_t(3) << 20); ++i)
     mapped.push_back(i * i);
@@ -347,17 +347,28 @@ TEST_CASE("arrays on huge pages: the contents of reserve() and assign(), storage
   CHECK(mapped.size() == (std::size_t(3) << 20) && wrong == 0);
   decltype(mapped)().swap(mapped); // unmapped
   CHECK(mapped.capacity() == 0);
+  // A mapped vector of a length that is not a whole number of 2 MiB pages
+  // (mapped rounded up): resize(), fill, read back, shrink, free.
+  MG::internal::Mapped_vector<std::uint32_t> unfilled;
+  unfilled.resize((std::size_t(3) << 20) / 4 + 5);
+  for(std::size_t i = 0; i < unfilled.size(); ++i)
+    unfilled[i] = std::uint32_t(3 * i);
+  wrong = 0;
+  for(std::size_t i = 0; i < unfilled.size(); ++i)
+    wrong += unfilled[i] != 3 * i;
+  unfilled.resize(10);
+  unfilled.shrink_to_fit(); // to the heap
+  CHECK(wrong == 0 && unfilled.size() == 10 && unfilled[9] == 27);
 
-  // Axis_sizes takes its room at the first diagonal tensor, not before.
+  // Axis_sizes::set() takes only diagonal tensors with finite positive entries.
   const MG::Eigen_metric_kernel<double, 3> kernel;
   MG::internal::Axis_sizes<3> axes;
-  axes.reserve(1000);
+  axes.resize(2);
   Eigen::Matrix3d rotated = Eigen::Matrix3d::Identity();
   rotated(0, 1) = rotated(1, 0) = 0.5;
-  CHECK(!axes.push_back(kernel, rotated) && axes.size[0].capacity() == 0);
-  CHECK(axes.push_back(kernel, Eigen::Vector3d(4, 16, 64).asDiagonal().toDenseMatrix()) &&
-        axes.size[0].capacity() >= 1000 && axes.size[2].capacity() >= 1000);
-  CHECK(axes.size[0][0] == 0.5 && axes.size[1][0] == 0.25 && axes.size[2][0] == 0.125);
+  CHECK(!axes.set(0, kernel, rotated) && !axes.set(0, kernel, Eigen::Vector3d(1, 0, 1).asDiagonal().toDenseMatrix()));
+  CHECK(axes.set(1, kernel, Eigen::Vector3d(4, 16, 64).asDiagonal().toDenseMatrix()));
+  CHECK(axes.size[0][1] == 0.5 && axes.size[1][1] == 0.25 && axes.size[2][1] == 0.125);
 }
 
 TEST_CASE("diagonal fields are graded axis by axis: the scalar Dijkstra bit for bit, 3 visits per edge")

@@ -8,7 +8,10 @@
 // axis by axis) and random sizes in [0.01, 0.11], serial and parallel, on the
 // structured cube. Results must be equal, bit for bit, between the versions.
 //
-// Usage: compare_versions N RUNS [trim]   (trim: malloc_trim before each call)
+// Usage: compare_versions N RUNS [trim [old|new]]
+//   trim: 1 for malloc_trim before each call; old / new: run that version
+//   only, for runs in separate processes (what a user's process sees: a
+//   paired run shares one heap and one page cache between the versions).
 
 #include "structured_cube_mesh.h"
 
@@ -16,6 +19,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <string>
 #include <vector>
 
 #ifdef __GLIBC__
@@ -28,11 +32,16 @@ double grade_cube_new(const Cube_mesh&, std::vector<Eigen::Matrix3d>&, std::vect
 int main(int argc, char** argv)
 {
   if(argc < 3) {
-    std::fprintf(stderr, "usage: %s N RUNS [trim]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s N RUNS [trim [old|new]]\n", argv[0]);
     return 2;
   }
   const int n = std::atoi(argv[1]), runs = std::atoi(argv[2]);
   const bool trim = argc > 3 && std::atoi(argv[3]) != 0;
+  const std::string only = argc > 4 ? argv[4] : "";
+  if(!(only.empty() || only == "old" || only == "new")) {
+    std::fprintf(stderr, "the fourth argument is old or new\n");
+    return 2;
+  }
   const Cube_mesh cube(n);
   std::vector<Eigen::Matrix3d> metrics_in;
   std::vector<double> sizes_in;
@@ -51,6 +60,8 @@ int main(int argc, char** argv)
     for(int which = 0; which < 4; ++which)
       for(int k = 0; k < 2; ++k) {
         const int version = r % 2 ? 1 - k : k; // old first in even runs, new first in odd ones
+        if(!only.empty() && version != (only == "new" ? 1 : 0))
+          continue;
         metrics = metrics_in;
         sizes = sizes_in;
 #ifdef __GLIBC__
@@ -62,6 +73,16 @@ int main(int argc, char** argv)
         metric_result[version][which] = metrics;
         size_result[version][which] = sizes;
       }
+  if(!only.empty()) { // one version: its times only
+    const int version = only == "new" ? 1 : 0;
+    for(int which = 0; which < 4; ++which) {
+      std::vector<double> t = times[version][which];
+      std::sort(t.begin(), t.end());
+      std::printf("%-20s %s: median %.1f ms (%.1f-%.1f), %zu edge visits\n", names[which], only.c_str(),
+                  t[t.size() / 2], t.front(), t.back(), visits[version][which]);
+    }
+    return 0;
+  }
   double median[2][4];
   for(int which = 0; which < 4; ++which) {
     for(int version = 0; version < 2; ++version) {

@@ -293,78 +293,57 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
   const std::size_t default_cap = (std::max)(std::size_t(1000000), 1000 * m);
   const std::size_t cap = choose_parameter(get_parameter(np, internal_np::maximum_edge_visits), default_cap);
 
-  // Read and check every tensor before anything is written. A diagonal field
-  // has a unique fixed point, found exactly axis by axis (section MGDiagonal),
-  // and only its d sizes per vertex are kept; it needs d visits per edge, so a
-  // smaller cap keeps the worklist, which stops at the cap. The first tensor
-  // that is not diagonal switches to full tensors: the vertices before it are
-  // read again (nothing has been written).
+  // Read and check every tensor before anything is written, on several
+  // threads in a parallel call (the map is only read). A diagonal field has a
+  // unique fixed point, found exactly axis by axis (section MGDiagonal), and
+  // only its d sizes per vertex are kept; it needs d visits per edge, so a
+  // smaller cap keeps the worklist, which stops at the cap. A field that is
+  // not diagonal everywhere is then read as full tensors (nothing has been
+  // written); one not diagonal at its first vertex takes no room for sizes.
+  // An error names the first bad vertex by number, whatever the threads.
   if(validate)
     internal::check_keys_present(snapshot, metrics, "metrics", function_name);
   const auto symmetric = [](const Metric& M) { return M == M.transpose() ? M : Kernel::symmetrized(M); };
-  bool per_axis = cap >= std::size_t(D) * m && internal::law_grades_per_axis(kernel, law);
   internal::Axis_sizes<D> axes;
-  std::vector<Metric> values;
-  const auto check = [&](std::size_t i, const Metric& M) {
-    const std::string problem = kernel.check(M);
-    if(!problem.empty())
-      throw Invalid_input_error(std::string(function_name) + ": the metric of " +
-                                  internal::describe_vertex(i, snapshot.graph.position[i]) + " " + problem,
-                                "metrics", i, {snapshot.graph.position[i].begin(), snapshot.graph.position[i].end()});
-  };
-  bool checked = false; // every tensor checked and, per axis, read
-  if constexpr(parallel) {
-    // The checks, and the sizes of a diagonal field, on several threads (the
-    // map is only read). An error names the first bad vertex by number, as in
-    // a sequential call. A field not diagonal at its first vertex takes no room.
-    const std::size_t none = axes.none;
-    std::array<double, D> sizes;
-    if(per_axis && !(n > 0 && axes.sizes_of(kernel, symmetric(get(metrics, snapshot.vertices[0])), sizes)))
-      per_axis = false;
-    if(per_axis)
-      axes.resize(n);
-    std::atomic<std::size_t> first_invalid(none), first_not_diagonal(none);
-    internal::for_each_range_in_parallel(validate || per_axis ? n : 0, [&](std::size_t begin, std::size_t end) {
-      for(std::size_t i = begin; i < end && i < first_invalid.load(); ++i) {
-        const Metric M = get(metrics, snapshot.vertices[i]);
-        if(validate && !kernel.check(M).empty())
-          internal::keep_smallest(first_invalid, i);
-        else if(per_axis && i < first_not_diagonal.load() && !axes.set(i, kernel, symmetric(M)))
-          internal::keep_smallest(first_not_diagonal, i);
-      }
-    });
-    if(first_invalid != none) {
-      check(first_invalid, get(metrics, snapshot.vertices[first_invalid])); // throws
+  const std::size_t none = axes.none;
+  std::array<double, D> first_sizes;
+  bool per_axis = cap >= std::size_t(D) * m && internal::law_grades_per_axis(kernel, law) && n > 0 &&
+                  axes.sizes_of(kernel, symmetric(get(metrics, snapshot.vertices[0])), first_sizes);
+  if(per_axis)
+    axes.resize(n);
+  std::atomic<std::size_t> first_invalid(none), first_not_diagonal(none);
+  internal::for_each_range<parallel>(validate || per_axis ? n : 0, [&](std::size_t begin, std::size_t end) {
+    for(std::size_t i = begin; i < end && i < first_invalid.load(); ++i) {
+      if(!validate && !(per_axis && i < first_not_diagonal.load()))
+        break; // nothing left to do in this range
+      const Metric M = get(metrics, snapshot.vertices[i]);
+      if(validate && !kernel.check(M).empty())
+        internal::keep_smallest(first_invalid, i);
+      else if(per_axis && i < first_not_diagonal.load() && !axes.set(i, kernel, symmetric(M)))
+        internal::keep_smallest(first_not_diagonal, i);
+    }
+  });
+  if(first_invalid != none) {
+    const std::size_t i = first_invalid;
+    const std::string problem = kernel.check(get(metrics, snapshot.vertices[i]));
+    if(problem.empty())
       throw Invalid_input_error(std::string(function_name) +
                                   ": the metric kernel's check() gave two answers for one tensor",
                                 "metric_kernel");
-    }
-    if(first_not_diagonal != none) {
-      per_axis = false;
-      axes = internal::Axis_sizes<D>();
-    }
-    checked = true;
+    const auto& p = snapshot.graph.position[i];
+    throw Invalid_input_error(std::string(function_name) + ": the metric of " + internal::describe_vertex(i, p) + " " +
+                                problem,
+                              "metrics", i, {p.begin(), p.end()});
   }
-  if(!(checked && per_axis)) {
-    if(per_axis)
-      axes.reserve(n);
-    else
-      internal::reserve_on_huge_pages(values, n);
-    for(std::size_t i = 0; i < n; ++i) {
-      const Metric M = get(metrics, snapshot.vertices[i]);
-      if(validate && !checked)
-        check(i, M);
-      if(per_axis) {
-        if(axes.push_back(kernel, symmetric(M)))
-          continue;
-        per_axis = false;
-        axes = internal::Axis_sizes<D>();
-        internal::reserve_on_huge_pages(values, n);
-        for(std::size_t j = 0; j < i; ++j)
-          values.push_back(symmetric(get(metrics, snapshot.vertices[j])));
-      }
-      values.push_back(symmetric(M));
-    }
+  if(first_not_diagonal != none) {
+    per_axis = false;
+    axes = internal::Axis_sizes<D>();
+  }
+  std::vector<Metric> values;
+  if(!per_axis) {
+    internal::reserve_on_huge_pages(values, n);
+    for(std::size_t i = 0; i < n; ++i)
+      values.push_back(symmetric(get(metrics, snapshot.vertices[i])));
   }
   const std::vector<unsigned char> frozen = internal::frozen_flags(snapshot, np, function_name);
   const std::vector<unsigned char> changed = internal::changed_flags(snapshot, np, function_name);

@@ -84,27 +84,6 @@ struct Axis_sizes
 {
   std::array<Mapped_vector<double>, D> size;
 
-  /// Room for n vertices, taken at the first push_back() that succeeds: a
-  /// field that is not diagonal at its first vertex then costs nothing (the
-  /// pages would be touched, and stay in the heap once freed).
-  void reserve(std::size_t n) { room_ = n; }
-
-  /// Appends the sizes of `M` if it is diagonal with finite positive entries;
-  /// false (and nothing appended) otherwise.
-  template <class Kernel, class Metric>
-  bool push_back(const Kernel& kernel, const Metric& M)
-  {
-    std::array<double, D> h;
-    if(!sizes_of(kernel, M, h))
-      return false;
-    for(int k = 0; k < D; ++k) {
-      if(size[k].empty())
-        reserve_on_huge_pages(size[k], room_);
-      size[k].push_back(h[k]);
-    }
-    return true;
-  }
-
   /// Room for the sizes of n vertices, left unwritten for set(), which
   /// several threads may call at once for different vertices: every vertex
   /// must be set() before the sizes are read.
@@ -114,7 +93,8 @@ struct Axis_sizes
       size[k].resize(n);
   }
 
-  /// Writes the sizes of `M` as those of vertex i, as push_back() appends them.
+  /// Writes the sizes of `M` as those of vertex i if `M` is diagonal with
+  /// finite positive entries; false (and nothing written) otherwise.
   template <class Kernel, class Metric>
   bool set(std::size_t i, const Kernel& kernel, const Metric& M)
   {
@@ -155,7 +135,7 @@ struct Axis_sizes
       return kernel.diagonal_metric(lambda);
     } else {
       (void)kernel, (void)i, (void)change_tolerance;
-      return input; // never called: push_back() accepted no vertex
+      return input; // never called: set() accepted no vertex
     }
   }
 
@@ -180,9 +160,6 @@ struct Axis_sizes
       return false;
     }
   }
-
-private:
-  std::size_t room_ = 0;
 };
 
 /// Grades a diagonal field in place: on each axis, the sizes by the exact
