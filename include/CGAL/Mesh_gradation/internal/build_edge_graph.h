@@ -2,8 +2,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Takes the snapshot (Edge_graph) of any graph that has a model of
-// GradationGraphTraits: one pass over the vertices, one over the edges, then
-// compressed rows sorted by neighbour number, without duplicate edges or loops.
+// GradationGraphTraits: one pass over the vertices, one over their points,
+// one over the edges, then compressed rows sorted by neighbour number,
+// without duplicate edges or loops.
 // Lengths are not stored (see Edge_graph.h). In a parallel call, the points
 // are read and the rows sorted on several threads, with the same result.
 

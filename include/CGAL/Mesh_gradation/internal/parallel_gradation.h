@@ -33,6 +33,8 @@
 
 #include <CGAL/tags.h>
 
+#include <boost/range/iterator_range.hpp>
+
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -83,16 +85,7 @@ class Vertex_blocks
 {
 public:
   /// A block's vertices, as a range of numbers.
-  class Vertex_range
-  {
-  public:
-    Vertex_range(const std::uint32_t* first, const std::uint32_t* last) : first_(first), last_(last) {}
-    const std::uint32_t* begin() const { return first_; }
-    const std::uint32_t* end() const { return last_; }
-
-  private:
-    const std::uint32_t *first_, *last_;
-  };
+  typedef boost::iterator_range<const std::uint32_t*> Vertex_range;
 
   // At most 16 blocks (enough work per phase for a few threads, few seams),
   // of at least 8192 vertices.
@@ -168,7 +161,7 @@ public:
   /// The vertices of block `b`, by increasing number.
   Vertex_range members(std::size_t b) const
   {
-    return {members_.data() + member_begin_[b], members_.data() + member_begin_[b + 1]};
+    return Vertex_range(members_.data() + member_begin_[b], members_.data() + member_begin_[b + 1]);
   }
 
   /// Whether the numbering follows the blocks: the numbers of each block's
@@ -181,9 +174,9 @@ public:
     std::size_t span = 0, size = 0;
     for(std::size_t b = 0; b < count_; ++b) {
       const Vertex_range m = members(b);
-      if(m.begin() != m.end()) {
-        span += std::size_t(m.end()[-1] - m.begin()[0]) + 1;
-        size += std::size_t(m.end() - m.begin());
+      if(!m.empty()) {
+        span += std::size_t(m.back() - m.front()) + 1;
+        size += m.size();
       }
     }
     return span <= 2 * size;
