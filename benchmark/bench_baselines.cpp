@@ -239,7 +239,8 @@ void bench_cube(int n, const Options& o)
         sizes.resize(v.size());
         for(std::size_t i = 0; i < v.size(); ++i)
           sizes.set(i, kernel, v[i]);
-        MG::internal::grade_per_axis<false>(g, MG::internal::Uniform_growth_rate{beta}, none, none, sizes);
+        const MG::internal::Vertex_blocks unused; // a sequential grading has no blocks
+        MG::internal::grade_per_axis<false>(g, unused, MG::internal::Uniform_growth_rate{beta}, none, none, sizes);
         for(std::size_t i = 0; i < v.size(); ++i)
           v[i] = sizes.graded_metric(kernel, v[i], i, settings.change_tolerance);
       });

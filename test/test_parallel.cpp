@@ -27,11 +27,15 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <numeric>
 #include <random>
+#include <stdexcept>
+#include <string>
+#include <thread>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -124,6 +128,39 @@ TEST_CASE("parallel sizes equal the serial ones bit for bit on the cube")
     // Each block starts from all its vertices, then only what the seams change.
     CHECK(rp.edge_visits >= rs.edge_visits);
   }
+
+  // Without a visitor the result is written on several threads (above); with
+  // one, on the calling thread, in vertex order, one hook per changed vertex.
+  struct Recorder : MG::Gradation_visitor_base
+  {
+    std::vector<std::size_t> modified;
+    std::vector<std::thread::id> threads;
+    void on_vertex_modified(std::size_t v, double, double)
+    {
+      modified.push_back(v);
+      threads.push_back(std::this_thread::get_id());
+    }
+  };
+  const std::vector<double> input = random_sizes(cube.points.size(), 7);
+  std::vector<double> plain = input, visited = input;
+  Recorder recorder;
+  const std::thread::id caller = std::this_thread::get_id();
+  const MG::Gradation_report rp = on_threads(2, [&] {
+    return MG::grade_size_field<CGAL::Parallel_tag>(cube, cube_size_map(plain));
+  });
+  const MG::Gradation_report rv = on_threads(2, [&] {
+    return MG::grade_size_field<CGAL::Parallel_tag>(cube, cube_size_map(visited),
+                                                    MG::parameters::visitor(std::ref(recorder)));
+  });
+  std::size_t changed = 0;
+  for(std::size_t v = 0; v < input.size(); ++v)
+    changed += plain[v] != input[v];
+  CHECK(count_differences(plain, visited) == 0 && rp.modified_vertices == changed &&
+        rv.modified_vertices == changed && recorder.modified.size() == changed && changed > 0);
+  CHECK(std::is_sorted(recorder.modified.begin(), recorder.modified.end()) &&
+        std::adjacent_find(recorder.modified.begin(), recorder.modified.end()) == recorder.modified.end());
+  CHECK(std::all_of(recorder.threads.begin(), recorder.threads.end(),
+                    [&](const std::thread::id& t) { return t == caller; }));
 }
 
 TEST_CASE("parallel sizes equal the serial ones with every option, on a random numbering")
@@ -224,9 +261,39 @@ TEST_CASE("parallel tensors: the same on 1, 2 and 4 threads, and every invariant
   MG::Gradation_graph_traits<Cube_mesh>::for_each_edge(
     cube, [&](std::size_t a, std::size_t b) { cube_edges.emplace_back(a, b); });
 
-  // Graded axis by axis, each axis by the parallel Dijkstra: the serial
-  // result, bit for bit, on any number of threads. Its rounds may examine an
-  // edge more than twice per axis, the same number of times on 1 and 2 threads.
+  // Which axes the parallel Dijkstra grades: x (its small slab, x = 1/2, is
+  // in every z-slab block) and y (constant), not z, whose small slab lies in
+  // one of the 9 blocks and is graded by the sequential Dijkstra beside them.
+  {
+    const auto np = MG::parameters::gradation_ratio(1.5);
+    const MG::internal::Graph_snapshot<Cube_mesh, decltype(np), true> snapshot(cube, np, "test");
+    std::array<std::vector<double>, 3> h;
+    for(const Metric& M : input)
+      for(int k = 0; k < 3; ++k)
+        h[std::size_t(k)].push_back(1 / std::sqrt(M(k, k)));
+    CHECK(snapshot.blocks.count() == 9 && snapshot.blocks.numbering_follows_blocks());
+    CHECK(!snapshot.blocks.smallest_sizes_in_few_blocks(h[0]) && !snapshot.blocks.smallest_sizes_in_few_blocks(h[1]) &&
+          snapshot.blocks.smallest_sizes_in_few_blocks(h[2]));
+    // The rule's edge: 4 of the 9 blocks (rest: 1) without a size within twice the smallest.
+    std::vector<double> edge(input.size(), 1.);
+    for(std::size_t v = 0; v < edge.size(); ++v)
+      if(snapshot.blocks.block(std::uint32_t(v)) < 4)
+        edge[v] = 2.5;
+    CHECK(!snapshot.blocks.smallest_sizes_in_few_blocks(edge));
+    for(std::size_t v = 0; v < edge.size(); ++v)
+      if(snapshot.blocks.block(std::uint32_t(v)) == 4)
+        edge[v] = 2.;
+    CHECK(!snapshot.blocks.smallest_sizes_in_few_blocks(edge)); // 2 is within twice 1
+    for(std::size_t v = 0; v < edge.size(); ++v)
+      if(snapshot.blocks.block(std::uint32_t(v)) == 4)
+        edge[v] = 2.5;
+    CHECK(snapshot.blocks.smallest_sizes_in_few_blocks(edge));
+  }
+
+  // Graded axis by axis, x and y by the parallel Dijkstra, z by the
+  // sequential one: the serial result, bit for bit, on any number of threads.
+  // The rounds may examine an edge more than twice per axis, the same number
+  // of times on 1 and 2 threads.
   const auto exact = MG::parameters::gradation_ratio(1.5);
   Tensor_run serial{input, {}};
   serial.report = MG::grade_metric_field(
@@ -430,8 +497,52 @@ TEST_CASE("the blocks are the quantile slabs, and a parallel snapshot is the ser
   CHECK(unsorted == 0 && arcs == 2 * distinct.size());
   const std::vector<std::size_t> delaunay_blocks = expected_blocks(serial.graph, 4);
   CHECK(blocks_of(serial.graph, 2) == delaunay_blocks);
+  // The parallel snapshot cut the same blocks beside its edge pass; the serial one cut none.
+  std::vector<std::size_t> snapshot_blocks;
+  for(std::uint32_t v = 0; v < parallel.number_of_vertices(); ++v)
+    snapshot_blocks.push_back(parallel.blocks.block(v));
+  CHECK(snapshot_blocks == delaunay_blocks && parallel.blocks.count() == 4 && serial.blocks.count() == 0);
   for(std::size_t b = 0; b < 4; ++b) // no ties: equal slabs
     CHECK(std::size_t(std::count(delaunay_blocks.begin(), delaunay_blocks.end(), b)) == d.points.size() / 4);
+}
+
+TEST_CASE("loop helpers: the first index, counts, and which error run_beside() throws")
+{
+  const std::size_t k = 100000;
+  const auto multiple_of = [](std::size_t m) { return [m](std::size_t i) { return i > 0 && i % m == 0; }; };
+  const auto first_index = [&](std::size_t m) {
+    return on_threads(2, [&] { return MG::internal::first_index<true>(k, multiple_of(m)); });
+  };
+  CHECK(first_index(30001) == 30001 && MG::internal::first_index<false>(k, multiple_of(30001)) == 30001);
+  CHECK(first_index(k) == k); // none: k
+  CHECK(on_threads(2, [&] { return MG::internal::count_indices<true>(k, multiple_of(7)); }) == (k - 1) / 7);
+  CHECK(MG::internal::count_indices<false>(k, multiple_of(7)) == (k - 1) / 7);
+
+  const auto thrown = [](bool main_throws, bool beside_throws) {
+    return on_threads(2, [&] {
+      bool beside_ran = false;
+      std::string what = "none";
+      try {
+        MG::internal::run_beside(
+          [&] {
+            if(main_throws)
+              throw std::runtime_error("main");
+          },
+          [&] {
+            beside_ran = true;
+            if(beside_throws)
+              throw std::runtime_error("beside");
+          });
+      } catch(const std::runtime_error& e) {
+        what = e.what();
+      }
+      return beside_ran ? what : std::string("beside did not run");
+    });
+  };
+  CHECK(thrown(false, false) == "none");
+  CHECK(thrown(true, false) == "main");
+  CHECK(thrown(false, true) == "beside");
+  CHECK(thrown(true, true) == "main");
 }
 
 TEST_CASE("tensors read on several threads: the first bad vertex, and the switch to full tensors")

@@ -74,8 +74,9 @@ by axis, by the algorithm of `grade_size_field()` (section \ref MGDiagonal): the
         (user manual, section \ref MGParallel). It also reads the points and reads and checks
         the tensors on several threads: `get()` of the point and metric maps, and the kernel's
         and the law's member functions, may be called from several threads at once (for
-        different vertices); `put()` and the visitor's hooks are only called from the calling
-        thread.
+        different vertices). Without a visitor, `put()` too is called from several threads at
+        once, for different vertices; with one, `put()` and the visitor's hooks are only called
+        from the calling thread.
 \tparam Graph as for `grade_size_field()`.
 \tparam MetricMap a model of `ReadWritePropertyMap` from the vertex descriptor to the
         kernel's `Metric` (or a type that converts to it); with the default kernel
@@ -365,13 +366,14 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
       std::vector<unsigned char> seeds = changed;
       internal::add_neighbours(snapshot.graph, seeds);
       internal::Worklist_result exact;
-      exact.edge_visits = internal::grade_per_axis<parallel>(snapshot.graph, rate, frozen, seeds, axes);
+      exact.edge_visits =
+        internal::grade_per_axis<parallel>(snapshot.graph, snapshot.blocks, rate, frozen, seeds, axes);
       visitor.on_progress(exact.edge_visits, 0);
       return exact;
     }
     if constexpr(parallel)
-      return internal::run_worklist_in_parallel(snapshot.graph, edges, law, settings, rate, frozen, changed, values,
-                                                cap, progress);
+      return internal::run_worklist_in_parallel(snapshot.graph, snapshot.blocks, edges, law, settings, rate, frozen,
+                                                changed, values, cap, progress);
     else
       return internal::run_worklist(snapshot.graph, edges, law, settings, rate, frozen, changed, values, cap,
                                     progress);
@@ -389,15 +391,9 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
   // untouched. (Fuzzing once reached it with an indefinite input that the
   // double eigen-solver called positive; check() now decides such tensors in
   // long double. Sizes spanning more than about 1e19 on one edge can still.)
-  const std::size_t non_finite = [&] {
-    if(per_axis)
-      return axes.first_non_finite();
-    for(std::size_t i = 0; i < n; ++i)
-      if(!values[i].allFinite())
-        return i;
-    return axes.none;
-  }();
-  if(non_finite != axes.none) {
+  const std::size_t non_finite = internal::first_index<parallel>(
+    n, [&](std::size_t i) { return per_axis ? !axes.finite_metric(i) : !values[i].allFinite(); });
+  if(non_finite < n) {
     const auto& p = snapshot.graph.position[non_finite];
     throw Invalid_input_error(std::string(function_name) + ": the graded metric of " +
                                 internal::describe_vertex(non_finite, p) +
@@ -407,17 +403,18 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
   }
   // Commit: only now is the caller's map written, and only where a tensor
   // changed. The input is read again rather than kept (72 bytes per vertex):
-  // nothing has been written yet.
-  for(std::size_t i = 0; i < n; ++i) {
-    const Metric input = symmetric(get(metrics, snapshot.vertices[i]));
-    const Metric graded =
-      per_axis ? axes.graded_metric(kernel, input, i, settings.change_tolerance) : values[i];
-    if(graded != input) {
+  // nothing has been written yet. In a parallel call without a visitor, on
+  // several threads.
+  report.modified_vertices =
+    internal::count_indices<parallel && !internal::has_visitor<NamedParameters>()>(n, [&](std::size_t i) {
+      const Metric input = symmetric(get(metrics, snapshot.vertices[i]));
+      const Metric graded = per_axis ? axes.graded_metric(kernel, input, i, settings.change_tolerance) : values[i];
+      if(graded == input)
+        return false;
       put(metrics, snapshot.vertices[i], graded);
       visitor.on_vertex_modified(snapshot.vertices[i], input, graded);
-      ++report.modified_vertices;
-    }
-  }
+      return true;
+    });
   visitor.on_finished(report);
   return report;
 }

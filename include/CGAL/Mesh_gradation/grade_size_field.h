@@ -50,8 +50,9 @@ on any order (user manual, section \ref MGScalar).
         `CGAL::Parallel_if_available_tag` then runs sequentially). Its result equals the
         sequential one bit for bit (user manual, section \ref MGParallel). It reads the points
         on several threads: `get()` of the point map may be called from several threads at
-        once (for different vertices); `put()` and the visitor's hooks are only called from the
-        calling thread.
+        once (for different vertices). Without a visitor, `put()` too is called from several
+        threads at once, for different vertices; with one, `put()` and the visitor's hooks are
+        only called from the calling thread.
 \tparam Graph a type with a model of `GradationGraphTraits`: any graph with
         Boost graph traits, a CGAL 3D triangulation, a `Mesh_complex_3_in_triangulation_3`,
         an `IO::Medit_mesh`, or a user type with a specialization of `Gradation_graph_traits`.
@@ -234,7 +235,7 @@ Gradation_report grade_size_field(const Graph& g, SizeMap sizes,
   visitor.on_started(n, report.number_of_edges);
   const auto grade = [&](const auto& rate) {
     if constexpr(parallel)
-      return internal::grade_sizes_in_parallel(snapshot.graph, rate, frozen, h, seeds);
+      return internal::grade_sizes_in_parallel(snapshot.graph, snapshot.blocks, rate, frozen, h, seeds);
     else
       return internal::grade_sizes_exactly(snapshot.graph, rate, frozen, h, seeds);
   };
@@ -249,15 +250,17 @@ Gradation_report grade_size_field(const Graph& g, SizeMap sizes,
 
   // Commit: only now is the caller's map written, and only where a size
   // changed. The input is read again rather than kept (8 bytes per vertex):
-  // nothing has been written yet.
-  for(std::size_t i = 0; i < n; ++i) {
-    const double input = CGAL::to_double(get(sizes, snapshot.vertices[i]));
-    if(h[i] != input) {
+  // nothing has been written yet. In a parallel call without a visitor, on
+  // several threads.
+  report.modified_vertices =
+    internal::count_indices<parallel && !internal::has_visitor<NamedParameters>()>(n, [&](std::size_t i) {
+      const double input = CGAL::to_double(get(sizes, snapshot.vertices[i]));
+      if(h[i] == input)
+        return false;
       put(sizes, snapshot.vertices[i], Size(h[i]));
       visitor.on_vertex_modified(snapshot.vertices[i], input, h[i]);
-      ++report.modified_vertices;
-    }
-  }
+      return true;
+    });
   visitor.on_progress(report.edge_visits, 0);
   visitor.on_finished(report);
   return report;

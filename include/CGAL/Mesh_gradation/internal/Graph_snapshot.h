@@ -10,6 +10,7 @@
 
 #include <CGAL/Mesh_gradation/Gradation_graph_traits.h>
 #include <CGAL/Mesh_gradation/internal/Edge_graph.h>
+#include <CGAL/Mesh_gradation/internal/Vertex_blocks.h>
 #include <CGAL/Mesh_gradation/internal/Vertex_numbering.h>
 #include <CGAL/Mesh_gradation/internal/build_edge_graph.h>
 #include <CGAL/Mesh_gradation/internal/point_access.h>
@@ -62,7 +63,9 @@ struct Graph_parameters
 };
 
 /// The snapshot of a graph, with the descriptors of its vertices by number.
-/// With `Parallel`, its rows are sorted on several threads (same result).
+/// With `Parallel`, its rows are sorted on several threads (same result), and
+/// its vertices cut into the blocks of the parallel traversal, beside the
+/// edge pass (17 ms of a 270 ms call on the million-vertex cube).
 template <class Graph, class NamedParameters, bool Parallel = false>
 struct Graph_snapshot
 {
@@ -74,6 +77,7 @@ struct Graph_snapshot
 
   Edge_graph<dimension> graph;
   Mapped_vector<vertex_descriptor> vertices;
+  Vertex_blocks blocks; // with Parallel only
 
   Graph_snapshot(const Graph& g, const NamedParameters& np, const char* function_name)
   {
@@ -81,12 +85,18 @@ struct Graph_snapshot
     const Geom_traits gt = CGAL::parameters::choose_parameter<Geom_traits>(
       CGAL::parameters::get_parameter(np, CGAL::internal_np::geom_traits));
     typedef Vertex_numbering<vertex_descriptor, typename Parameters::Vertex_index_map> Numbering;
+    const auto cut_blocks = [this] {
+      if constexpr(Parallel)
+        blocks = Vertex_blocks(graph.position);
+    };
     if constexpr(Parameters::has_index_map) {
       Numbering numbering(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_index));
-      build_edge_graph<dimension, Traits, Parallel>(g, vpm, gt, numbering, function_name, vertices, graph);
+      build_edge_graph<dimension, Traits, Parallel>(g, vpm, gt, numbering, function_name, vertices, graph,
+                                                    cut_blocks);
     } else {
       Numbering numbering;
-      build_edge_graph<dimension, Traits, Parallel>(g, vpm, gt, numbering, function_name, vertices, graph);
+      build_edge_graph<dimension, Traits, Parallel>(g, vpm, gt, numbering, function_name, vertices, graph,
+                                                    cut_blocks);
     }
   }
 

@@ -6,7 +6,9 @@
 // one over the edges, then compressed rows sorted by neighbour number,
 // without duplicate edges or loops.
 // Lengths are not stored (see Edge_graph.h). In a parallel call, the points
-// are read and the rows sorted on several threads, with the same result.
+// are read and the rows sorted on several threads, and work that needs only
+// the points runs beside the edge pass, which the mesh's traits do on one
+// thread; the result is the same.
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_BUILD_EDGE_GRAPH_H
 #define CGAL_MESH_GRADATION_INTERNAL_BUILD_EDGE_GRAPH_H
@@ -37,13 +39,15 @@ namespace internal {
 
 /// Fills `graph` and `vertex_list` (the descriptors, by number). The vertices
 /// and edges are enumerated on the calling thread; with `Parallel`, the
-/// points are read and the rows sorted on several.
+/// points are read and the rows sorted on several, and `beside_edges()`
+/// (which may read `graph.position` only) runs on another thread during the
+/// edge pass; without, after it.
 template <int Dimension, class Traits, bool Parallel, class Graph, class VertexPointMap, class GeomTraits,
-          class Numbering>
+          class Numbering, class BesideEdges>
 void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTraits& gt,
                       Numbering& numbering, const char* function_name,
                       Mapped_vector<typename Traits::vertex_descriptor>& vertex_list,
-                      Edge_graph<Dimension>& graph)
+                      Edge_graph<Dimension>& graph, const BesideEdges& beside_edges)
 {
   typedef Metric_geometry<Dimension> Geometry;
   typedef std::uint32_t Id;
@@ -106,39 +110,46 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   // what is touched.) On a million vertices the snapshot is bound by memory
   // traffic and first-touch page faults, not arithmetic, so every array below
   // is written once and no scratch array is kept that can be avoided.
-  std::vector<std::pair<Id, Id>, Mapped_allocator<std::pair<Id, Id> > > pairs; // freed before the end
-  reserve_on_huge_pages(pairs, 8 * n);
   auto& row = graph.row_begin;
-  assign_on_huge_pages(row, n + 1, std::size_t(0));
-  Traits::for_each_edge(g, [&](const auto& a, const auto& b) {
-    const Id u = numbering.find(a), v = numbering.find(b);
-    if(u == no_number || v == no_number)
-      throw Invalid_input_error(std::string(function_name) +
-                                  ": an edge has an end that is not among the graph's vertices"
-                                  " (or the vertex_index_map is inconsistent)",
-                                "graph");
-    if(u != v) {
-      if(pairs.size() == pairs.capacity()) // 3D triangulations report edges more than once
-        reserve_on_huge_pages(pairs, 2 * pairs.size());
-      pairs.emplace_back(u, v);
-      ++row[u + 1];
-      ++row[v + 1];
-    }
-  });
-
-  // Compressed rows: row[u + 1] is first the end of row u, and each placed
-  // arc moves it down, so that it ends as the row's beginning, row[u]. Placing
-  // the edges last to first keeps them in enumeration order within each row:
-  // meshes enumerate edges nearly sorted, and sorting a sorted row is free.
-  for(std::size_t i = 0; i < n; ++i)
-    row[i + 1] += row[i];
   Mapped_vector<Id> target;
-  target.resize(row[n]); // unwritten: the loop below writes each entry once
-  for(auto e = pairs.rbegin(); e != pairs.rend(); ++e) {
-    target[--row[e->second + 1]] = e->first;
-    target[--row[e->first + 1]] = e->second;
+  const auto edge_pass = [&] {
+    std::vector<std::pair<Id, Id>, Mapped_allocator<std::pair<Id, Id> > > pairs; // freed with the pass
+    reserve_on_huge_pages(pairs, 8 * n);
+    assign_on_huge_pages(row, n + 1, std::size_t(0));
+    Traits::for_each_edge(g, [&](const auto& a, const auto& b) {
+      const Id u = numbering.find(a), v = numbering.find(b);
+      if(u == no_number || v == no_number)
+        throw Invalid_input_error(std::string(function_name) +
+                                    ": an edge has an end that is not among the graph's vertices"
+                                    " (or the vertex_index_map is inconsistent)",
+                                  "graph");
+      if(u != v) {
+        if(pairs.size() == pairs.capacity()) // 3D triangulations report edges more than once
+          reserve_on_huge_pages(pairs, 2 * pairs.size());
+        pairs.emplace_back(u, v);
+        ++row[u + 1];
+        ++row[v + 1];
+      }
+    });
+
+    // Compressed rows: row[u + 1] is first the end of row u, and each placed
+    // arc moves it down, so that it ends as the row's beginning, row[u]. Placing
+    // the edges last to first keeps them in enumeration order within each row:
+    // meshes enumerate edges nearly sorted, and sorting a sorted row is free.
+    for(std::size_t i = 0; i < n; ++i)
+      row[i + 1] += row[i];
+    target.resize(row[n]); // unwritten: the loop below writes each entry once
+    for(auto e = pairs.rbegin(); e != pairs.rend(); ++e) {
+      target[--row[e->second + 1]] = e->first;
+      target[--row[e->first + 1]] = e->second;
+    }
+  };
+  if constexpr(Parallel)
+    run_beside(edge_pass, beside_edges);
+  else {
+    edge_pass();
+    beside_edges();
   }
-  decltype(pairs)().swap(pairs);
   // Now row[u + 1] is where row u begins: shift down by one.
   std::copy(row.begin() + 1, row.end(), row.begin());
   row[n] = target.size();

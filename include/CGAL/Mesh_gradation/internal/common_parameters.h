@@ -42,6 +42,13 @@ Visitor& visitor_or(Visitor& visitor, Default&)
   return visitor;
 }
 
+/// Whether the named parameters give a visitor.
+template <class NamedParameters>
+constexpr bool has_visitor()
+{
+  return !CGAL::parameters::is_default_parameter<NamedParameters, CGAL::internal_np::visitor_t>::value;
+}
+
 /// `validate_input(bool)`, default `true`: whether the per-vertex checks run
 /// (values of the field and of the per-vertex maps, keys of associative maps).
 /// Parameters (gamma0, tolerances) and the graph's points are always checked.

@@ -13,10 +13,12 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
+#include <tbb/task_group.h>
 #endif
 
 #include <atomic>
 #include <cstddef>
+#include <exception>
 
 namespace CGAL {
 namespace Mesh_gradation {
@@ -63,6 +65,37 @@ void invoke_in_parallel(const F& f, const G& g)
 #endif
 }
 
+/// Calls main() on the calling thread, and beside() on another one if TBB
+/// has one free (else after main()). An exception from main() is thrown
+/// first, whatever beside() did, so that errors do not depend on the threads.
+template <class Main, class Beside>
+void run_beside(const Main& main, const Beside& beside)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  std::exception_ptr beside_error;
+  tbb::task_group group;
+  group.run([&] {
+    try {
+      beside();
+    } catch(...) {
+      beside_error = std::current_exception();
+    }
+  });
+  try {
+    main();
+  } catch(...) {
+    group.wait();
+    throw;
+  }
+  group.wait();
+  if(beside_error)
+    std::rethrow_exception(beside_error);
+#else
+  main();
+  beside();
+#endif
+}
+
 /// Lowers `first` to `i` if `i` is smaller: loops on several threads keep
 /// the first index where something is wrong, so that the error they report
 /// is the one a sequential loop reports.
@@ -81,6 +114,38 @@ void for_each_range(std::size_t k, const F& f)
     for_each_range_in_parallel(k, f);
   else
     f(std::size_t(0), k);
+}
+
+/// How many i in [0, k) make f(i) true, f being called once for each: in
+/// order on the calling thread, or with `Parallel` on several threads.
+template <bool Parallel, class F>
+std::size_t count_indices(std::size_t k, const F& f)
+{
+  std::atomic<std::size_t> count(0);
+  for_each_range<Parallel>(k, [&](std::size_t begin, std::size_t end) {
+    std::size_t found = 0;
+    for(std::size_t i = begin; i < end; ++i)
+      if(f(i))
+        ++found;
+    count += found;
+  });
+  return count;
+}
+
+/// The first i in [0, k) that makes f(i) true, or k; with `Parallel`, found
+/// on several threads (each range stops at the first it finds).
+template <bool Parallel, class F>
+std::size_t first_index(std::size_t k, const F& f)
+{
+  std::atomic<std::size_t> first(k);
+  for_each_range<Parallel>(k, [&](std::size_t begin, std::size_t end) {
+    for(std::size_t i = begin; i < end && i < first.load(); ++i)
+      if(f(i)) {
+        keep_smallest(first, i);
+        return;
+      }
+  });
+  return first;
 }
 
 } // namespace internal

@@ -26,14 +26,13 @@
 
 #include <CGAL/Mesh_gradation/internal/Edge_graph.h>
 #include <CGAL/Mesh_gradation/internal/Edge_table.h>
+#include <CGAL/Mesh_gradation/internal/Vertex_blocks.h>
 #include <CGAL/Mesh_gradation/internal/exact_size_gradation.h>
 #include <CGAL/Mesh_gradation/internal/huge_pages.h>
 #include <CGAL/Mesh_gradation/internal/parallel_for.h>
 #include <CGAL/Mesh_gradation/internal/worklist_gradation.h>
 
 #include <CGAL/tags.h>
-
-#include <boost/range/iterator_range.hpp>
 
 #include <algorithm>
 #include <cstddef>
@@ -56,153 +55,6 @@ constexpr bool parallel_traversal()
 #endif
   return parallel;
 }
-
-/// Sets bound[k - 1] to the element of rank q(k) = k n / count of `x` (n
-/// elements) for k in (first, last), where [q(first), q(last)) holds the
-/// elements of those ranks, in any order (they are reordered). Halves of the
-/// range run at the same time; each bound is read before its halves move it.
-inline void find_quantiles(Mapped_vector<double>& x, std::size_t count, std::size_t first, std::size_t last,
-                           std::vector<double>& bound)
-{
-  if(last - first < 2)
-    return;
-  const std::size_t n = x.size(), middle = (first + last) / 2;
-  const auto rank = [&](std::size_t k) { return x.begin() + std::ptrdiff_t(k * n / count); };
-  std::nth_element(rank(first), rank(middle), rank(last));
-  bound[middle - 1] = *rank(middle);
-  invoke_in_parallel([&] { find_quantiles(x, count, first, middle, bound); },
-                     [&] { find_quantiles(x, count, middle, last, bound); });
-}
-
-/// Blocks of vertices, and the scopes of the edges. The blocks are slabs
-/// across the longest side of the bounding box, with equal numbers of
-/// vertices (quantiles of that coordinate): a slab only meets its two
-/// neighbours, whatever the numbering of the vertices, so edges longer than a
-/// slab are the only ones left for the rest.
-/// Scopes 0..count-1: the insides of the blocks; count + b: the seam between
-/// blocks b and b + 1; 2 count - 1: the rest.
-class Vertex_blocks
-{
-public:
-  /// A block's vertices, as a range of numbers.
-  typedef boost::iterator_range<const std::uint32_t*> Vertex_range;
-
-  // At most 16 blocks (enough work per phase for a few threads, few seams),
-  // of at least 8192 vertices.
-  static constexpr std::size_t maximum_count = 16;
-  static constexpr std::size_t minimum_size = 8192;
-
-  /// Only the number of blocks, for `n` vertices.
-  static std::size_t count_for(std::size_t n)
-  {
-    return (std::max)(std::size_t(1), (std::min)(maximum_count, (n + minimum_size - 1) / minimum_size));
-  }
-
-  template <int Dimension>
-  explicit Vertex_blocks(const Edge_graph<Dimension>& g)
-    : count_(count_for(g.number_of_vertices())), block_(g.number_of_vertices(), 0), member_begin_(count_ + 1, 0)
-  {
-    const std::size_t n = g.number_of_vertices();
-    if(count_ > 1) {
-      // The longest side (the last of equal ones), and the count - 1 quantiles along it.
-      int axis = 0;
-      double longest = -1;
-      for(int i = 0; i < Dimension; ++i) {
-        double lo = g.position[0][std::size_t(i)], hi = lo;
-        for(const auto& p : g.position) {
-          lo = (std::min)(lo, p[std::size_t(i)]);
-          hi = (std::max)(hi, p[std::size_t(i)]);
-        }
-        if(hi - lo >= longest) {
-          longest = hi - lo;
-          axis = i;
-        }
-      }
-      Mapped_vector<double> x;
-      x.resize(n); // unwritten: filled on several threads
-      for_each_range_in_parallel(n, [&](std::size_t begin, std::size_t end) {
-        for(std::size_t v = begin; v < end; ++v)
-          x[v] = g.position[v][std::size_t(axis)];
-      });
-      std::vector<double> bounds(count_ - 1);
-      find_quantiles(x, count_, 0, count_, bounds);
-      for_each_range_in_parallel(n, [&](std::size_t begin, std::size_t end) {
-        for(std::size_t v = begin; v < end; ++v)
-          block_[v] = static_cast<unsigned char>(std::upper_bound(bounds.begin(), bounds.end(),
-                                                                  g.position[v][std::size_t(axis)]) -
-                                                 bounds.begin());
-      });
-    }
-    // The members, block after block, in one array (on huge pages: 16 lists
-    // of 64K vertices faulted theirs in 4 KiB at a time, 15 ms on the cube).
-    for(std::size_t v = 0; v < n; ++v)
-      ++member_begin_[block_[v] + 1];
-    for(std::size_t b = 0; b < count_; ++b)
-      member_begin_[b + 1] += member_begin_[b];
-    std::vector<std::size_t> next(member_begin_.begin(), member_begin_.end() - 1);
-    members_.resize(n);
-    for(std::size_t v = 0; v < n; ++v)
-      members_[next[block_[v]]++] = std::uint32_t(v);
-  }
-
-  std::size_t count() const { return count_; }
-  std::size_t number_of_scopes() const { return 2 * count_; }
-  std::size_t block(std::uint32_t v) const { return block_[v]; }
-  std::size_t rest() const { return 2 * count_ - 1; }
-
-  std::size_t scope(std::uint32_t u, std::uint32_t v) const
-  {
-    std::size_t a = block_[u], b = block_[v];
-    if(a > b)
-      std::swap(a, b);
-    return a == b ? a : (b == a + 1 ? count_ + a : rest());
-  }
-
-  /// The vertices of block `b`, by increasing number.
-  Vertex_range members(std::size_t b) const
-  {
-    return Vertex_range(members_.data() + member_begin_[b], members_.data() + member_begin_[b + 1]);
-  }
-
-  /// Whether the numbering follows the blocks: the numbers of each block's
-  /// vertices span at most twice as many numbers as it has vertices, on
-  /// average (a structured grid numbered along the slabs' axis; not a Mesh_3
-  /// triangulation, numbered in insertion order). A block's vertex data then
-  /// fit in a smaller part of the memory.
-  bool numbering_follows_blocks() const
-  {
-    std::size_t span = 0, size = 0;
-    for(std::size_t b = 0; b < count_; ++b) {
-      const Vertex_range m = members(b);
-      if(!m.empty()) {
-        span += std::size_t(m.back() - m.front()) + 1;
-        size += m.size();
-      }
-    }
-    return span <= 2 * size;
-  }
-
-  /// The scopes of phase 0 (insides), 1 (even seams), 2 (odd seams), 3 (rest).
-  std::vector<std::size_t> scopes_of_phase(int phase) const
-  {
-    std::vector<std::size_t> scopes;
-    if(phase == 0)
-      for(std::size_t b = 0; b < count_; ++b)
-        scopes.push_back(b);
-    else if(phase == 1 || phase == 2)
-      for(std::size_t b = std::size_t(phase - 1); b + 1 < count_; b += 2)
-        scopes.push_back(count_ + b);
-    else if(count_ > 1)
-      scopes.push_back(rest());
-    return scopes;
-  }
-
-private:
-  std::size_t count_;
-  std::vector<unsigned char> block_; // block of each vertex
-  std::vector<std::size_t> member_begin_; // block b's members: [member_begin_[b], member_begin_[b + 1])
-  Mapped_vector<std::uint32_t> members_;
-};
 
 /// The rounds of phases, for either kind of field. `run_scope(scope, phase_id,
 /// budget, visits)` runs one scope and returns whether it changed a vertex
@@ -242,9 +94,10 @@ bool run_rounds(const Vertex_blocks& blocks, std::size_t maximum_visits, std::si
 }
 
 /// The parallel version of run_worklist(), same arguments and guarantees but
-/// the processing order (see the top of this file).
+/// the processing order (see the top of this file), on the blocks of `g`.
 template <class Law, int Dimension, class GrowthRate, class Progress>
-Worklist_result run_worklist_in_parallel(const Edge_graph<Dimension>& g, const Edge_table& edges,
+Worklist_result run_worklist_in_parallel(const Edge_graph<Dimension>& g, const Vertex_blocks& blocks,
+                                         const Edge_table& edges,
                                          const Law& law, const Gradation_settings& settings,
                                          const GrowthRate& rate, const std::vector<unsigned char>& frozen,
                                          const std::vector<unsigned char>& changed,
@@ -255,7 +108,6 @@ Worklist_result run_worklist_in_parallel(const Edge_graph<Dimension>& g, const E
   Worklist_result result;
   if(m == 0)
     return result;
-  const Vertex_blocks blocks(g);
   const std::size_t number_of_scopes = blocks.number_of_scopes();
   // Counted first, so that each scope's edges are written once, into storage
   // of the right size (growing them would fault their pages in twice).
@@ -313,13 +165,9 @@ template <int Dimension>
 class Parallel_size_grading
 {
 public:
-  explicit Parallel_size_grading(const Edge_graph<Dimension>& graph)
-    : Parallel_size_grading(graph, Vertex_blocks(graph))
-  {}
-
-  /// With the blocks of `graph`, already built.
-  Parallel_size_grading(const Edge_graph<Dimension>& graph, Vertex_blocks&& blocks)
-    : graph_(graph), blocks_(std::move(blocks)), ends_(blocks_.number_of_scopes())
+  /// On the blocks of `graph`, which must outlive the object, as the graph.
+  Parallel_size_grading(const Edge_graph<Dimension>& graph, const Vertex_blocks& blocks)
+    : graph_(graph), blocks_(blocks), ends_(blocks_.number_of_scopes())
   {
     // The vertices with an arc in each seam and in the rest: a block's inside
     // has all the block's vertices, a seam only those along the cut. Each
@@ -333,25 +181,31 @@ public:
     std::vector<Block_ends> found(count);
     for_each_index_in_parallel(count, [&](std::size_t b) {
       Block_ends& mine = found[b];
-      const auto add = [](std::vector<std::uint32_t>& list, std::uint32_t u) {
-        if(list.empty() || list.back() != u)
-          list.push_back(u);
-      };
-      for(const std::uint32_t u : blocks_.members(b))
+      for(const std::uint32_t u : blocks_.members(b)) {
+        bool lower = false, upper = false, farther = false;
         for(std::size_t a = graph.row_begin[u]; a < graph.row_begin[u + 1]; ++a) {
-          const std::size_t s = blocks_.scope(u, graph.arc_target[a]);
-          if(s < count) // the block's inside
-            continue;
-          add(s == rest ? mine.long_edges : s == count + b ? mine.upper_seam : mine.lower_seam, u);
+          const std::size_t c = blocks_.block(graph.arc_target[a]);
+          if(c != b) {
+            lower = lower || c + 1 == b;
+            upper = upper || c == b + 1;
+            farther = farther || (c + 1 != b && c != b + 1);
+          }
         }
+        if(lower)
+          mine.lower_seam.push_back(u);
+        if(upper)
+          mine.upper_seam.push_back(u);
+        if(farther)
+          mine.long_edges.push_back(u);
+      }
     });
-    for(std::size_t b = 0; b + 1 < count; ++b) {
+    for_each_index_in_parallel(count > 0 ? count - 1 : 0, [&](std::size_t b) {
       std::vector<std::uint32_t>& seam = ends_[count + b];
       const std::vector<std::uint32_t>& below = found[b].upper_seam;
       const std::vector<std::uint32_t>& above = found[b + 1].lower_seam;
       seam.resize(below.size() + above.size());
       std::merge(below.begin(), below.end(), above.begin(), above.end(), seam.begin());
-    }
+    });
     if(count > 1) {
       for(const Block_ends& mine : found)
         ends_[rest].insert(ends_[rest].end(), mine.long_edges.begin(), mine.long_edges.end());
@@ -399,16 +253,16 @@ public:
 
 private:
   const Edge_graph<Dimension>& graph_;
-  Vertex_blocks blocks_;
+  const Vertex_blocks& blocks_;
   std::vector<std::vector<std::uint32_t> > ends_;
 };
 
 template <int Dimension, class GrowthRate, class Sizes>
-std::size_t grade_sizes_in_parallel(const Edge_graph<Dimension>& graph, const GrowthRate& rate,
-                                    const std::vector<unsigned char>& frozen, Sizes& h,
+std::size_t grade_sizes_in_parallel(const Edge_graph<Dimension>& graph, const Vertex_blocks& blocks,
+                                    const GrowthRate& rate, const std::vector<unsigned char>& frozen, Sizes& h,
                                     const std::vector<unsigned char>& seeds = {})
 {
-  return Parallel_size_grading<Dimension>(graph)(rate, frozen, h, seeds);
+  return Parallel_size_grading<Dimension>(graph, blocks)(rate, frozen, h, seeds);
 }
 
 } // namespace internal

@@ -106,14 +106,13 @@ struct Axis_sizes
     return true;
   }
 
-  /// The first vertex whose graded metric would not be finite, or none.
-  std::size_t first_non_finite() const
+  /// Whether the graded metric of vertex i is finite.
+  bool finite_metric(std::size_t i) const
   {
-    for(std::size_t i = 0; i < size[0].size(); ++i)
-      for(int k = 0; k < D; ++k)
-        if(!std::isfinite(1. / (size[k][i] * size[k][i])))
-          return i;
-    return none;
+    for(int k = 0; k < D; ++k)
+      if(!std::isfinite(1. / (size[k][i] * size[k][i])))
+        return false;
+    return true;
   }
 
   /// The graded metric of vertex i, whose input metric is `input`: an entry is
@@ -163,20 +162,24 @@ struct Axis_sizes
 };
 
 /// Grades a diagonal field in place: on each axis, the sizes by the exact
-/// Dijkstra, from `seeds` (empty: every vertex). With `Parallel`, either each
-/// axis is graded by the parallel Dijkstra, one after the other, or the axes
-/// are graded at the same time, each by the sequential Dijkstra; both give the
-/// sequential sizes bit for bit. The first gains where the numbering follows
-/// the blocks (their smaller working sets: the grading alone 2.6 times faster
-/// than sequential on the million-vertex cube), the second elsewhere: there the
-/// first's rounds examine twice the arcs, which on the Mesh_3 elephant
-/// (numbered in insertion order) made the whole call 1.3 to 1.5 times slower
-/// than sequential; d axes at the same time on fewer cores leave a core idle
-/// at the end.
+/// Dijkstra, from `seeds` (empty: every vertex). With `Parallel`, on the
+/// `blocks` of the parallel snapshot (a sequential grading does not use them):
+///  - where the numbering follows the blocks, an axis is graded by the
+///    parallel Dijkstra (their smaller working sets: the grading alone 2.6
+///    times faster than sequential on the million-vertex cube), unless its
+///    smallest sizes lie in few blocks: such axes are graded by the sequential
+///    Dijkstra, one after the other, beside the others (on the cube, the
+///    example-1 field's z-axis: 59 ms on two threads, 55 on one);
+///  - elsewhere, the axes are graded at the same time, each by the sequential
+///    Dijkstra: there the parallel rounds examine twice the arcs, which on the
+///    Mesh_3 elephant (numbered in insertion order) made the whole call 1.3 to
+///    1.5 times slower than sequential; d axes at the same time on fewer
+///    cores leave a core idle at the end.
+/// Every way gives the sequential sizes bit for bit.
 /// Returns the edge visits: one per two arcs examined, so a full sequential
 /// grading visits each edge d times (once per axis).
 template <bool Parallel, int D, class GrowthRate>
-std::size_t grade_per_axis(const Edge_graph<D>& graph, const GrowthRate& rate,
+std::size_t grade_per_axis(const Edge_graph<D>& graph, const Vertex_blocks& blocks, const GrowthRate& rate,
                            const std::vector<unsigned char>& frozen, const std::vector<unsigned char>& seeds,
                            Axis_sizes<D>& field)
 {
@@ -185,15 +188,25 @@ std::size_t grade_per_axis(const Edge_graph<D>& graph, const GrowthRate& rate,
     arcs[k] = grade_sizes_exactly(graph, rate, frozen, field.size[k], seeds);
   };
   if constexpr(Parallel) {
-    Vertex_blocks blocks(graph);
     if(blocks.numbering_follows_blocks()) {
-      const Parallel_size_grading<D> grade_in_parallel(graph, std::move(blocks));
+      const Parallel_size_grading<D> grade_in_parallel(graph, blocks);
+      std::vector<std::size_t> spread, crossing;
       for(std::size_t k = 0; k < D; ++k)
-        arcs[k] = grade_in_parallel(rate, frozen, field.size[k], seeds);
+        (blocks.smallest_sizes_in_few_blocks(field.size[k]) ? crossing : spread).push_back(k);
+      invoke_in_parallel(
+        [&] {
+          for(const std::size_t k : spread)
+            arcs[k] = grade_in_parallel(rate, frozen, field.size[k], seeds);
+        },
+        [&] {
+          for(const std::size_t k : crossing)
+            grade_axis(k);
+        });
     } else {
       for_each_index_in_parallel(D, grade_axis);
     }
   } else {
+    (void)blocks;
     for(std::size_t k = 0; k < D; ++k)
       grade_axis(k);
   }

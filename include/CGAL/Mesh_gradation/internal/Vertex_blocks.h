@@ -1,0 +1,209 @@
+// Copyright (c) 2026 The Mesh_gradation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The blocks of the parallel traversal (parallel_gradation.h): slabs of
+// space with equal numbers of vertices, and the scope of each edge. They
+// depend on the points only, so that a parallel snapshot cuts them beside
+// its edge pass (build_edge_graph.h), and the result does not depend on the
+// number of threads.
+
+#ifndef CGAL_MESH_GRADATION_INTERNAL_VERTEX_BLOCKS_H
+#define CGAL_MESH_GRADATION_INTERNAL_VERTEX_BLOCKS_H
+
+#include <CGAL/Mesh_gradation/internal/Edge_graph.h>
+#include <CGAL/Mesh_gradation/internal/huge_pages.h>
+#include <CGAL/Mesh_gradation/internal/parallel_for.h>
+
+#include <boost/range/iterator_range.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_gradation {
+namespace internal {
+
+/// Sets bound[k - 1] to the element of rank q(k) = k n / count of `x` (n
+/// elements) for k in (first, last), where [q(first), q(last)) holds the
+/// elements of those ranks, in any order (they are reordered). Halves of the
+/// range run at the same time; each bound is read before its halves move it.
+inline void find_quantiles(Mapped_vector<double>& x, std::size_t count, std::size_t first, std::size_t last,
+                           std::vector<double>& bound)
+{
+  if(last - first < 2)
+    return;
+  const std::size_t n = x.size(), middle = (first + last) / 2;
+  const auto rank = [&](std::size_t k) { return x.begin() + std::ptrdiff_t(k * n / count); };
+  std::nth_element(rank(first), rank(middle), rank(last));
+  bound[middle - 1] = *rank(middle);
+  invoke_in_parallel([&] { find_quantiles(x, count, first, middle, bound); },
+                     [&] { find_quantiles(x, count, middle, last, bound); });
+}
+
+/// Blocks of vertices, and the scopes of the edges. The blocks are slabs
+/// across the longest side of the bounding box, with equal numbers of
+/// vertices (quantiles of that coordinate): a slab only meets its two
+/// neighbours, whatever the numbering of the vertices, so edges longer than a
+/// slab are the only ones left for the rest.
+/// Scopes 0..count-1: the insides of the blocks; count + b: the seam between
+/// blocks b and b + 1; 2 count - 1: the rest.
+class Vertex_blocks
+{
+public:
+  /// A block's vertices, as a range of numbers.
+  typedef boost::iterator_range<const std::uint32_t*> Vertex_range;
+
+  // At most 16 blocks (enough work per phase for a few threads, few seams),
+  // of at least 8192 vertices.
+  static constexpr std::size_t maximum_count = 16;
+  static constexpr std::size_t minimum_size = 8192;
+
+  /// Only the number of blocks, for `n` vertices.
+  static std::size_t count_for(std::size_t n)
+  {
+    return (std::max)(std::size_t(1), (std::min)(maximum_count, (n + minimum_size - 1) / minimum_size));
+  }
+
+  /// No block: for sequential calls, which do not use them.
+  Vertex_blocks() : count_(0), member_begin_(1, 0) {}
+
+  /// The blocks of the vertices at `position` (by number).
+  template <std::size_t Dimension>
+  explicit Vertex_blocks(const Mapped_vector<std::array<double, Dimension> >& position)
+    : count_(count_for(position.size())), member_begin_(count_ + 1, 0)
+  {
+    const std::size_t n = position.size();
+    block_.resize(n); // unwritten: filled below
+    if(count_ > 1) {
+      // The longest side (the last of equal ones), and the count - 1 quantiles along it.
+      std::array<double, Dimension> lo = position[0], hi = lo;
+      for(const auto& p : position)
+        for(std::size_t i = 0; i < Dimension; ++i) {
+          lo[i] = (std::min)(lo[i], p[i]);
+          hi[i] = (std::max)(hi[i], p[i]);
+        }
+      std::size_t axis = 0;
+      for(std::size_t i = 0; i < Dimension; ++i)
+        if(hi[i] - lo[i] >= hi[axis] - lo[axis])
+          axis = i;
+      Mapped_vector<double> x;
+      x.resize(n); // unwritten: filled on several threads
+      for_each_range_in_parallel(n, [&](std::size_t begin, std::size_t end) {
+        for(std::size_t v = begin; v < end; ++v)
+          x[v] = position[v][axis];
+      });
+      std::vector<double> bounds(count_ - 1);
+      find_quantiles(x, count_, 0, count_, bounds);
+      for_each_range_in_parallel(n, [&](std::size_t begin, std::size_t end) {
+        for(std::size_t v = begin; v < end; ++v)
+          block_[v] = static_cast<unsigned char>(std::upper_bound(bounds.begin(), bounds.end(), position[v][axis]) -
+                                                 bounds.begin());
+      });
+    } else {
+      std::fill(block_.begin(), block_.end(), static_cast<unsigned char>(0));
+    }
+    // The members, block after block, in one array (on huge pages: 16 lists
+    // of 64K vertices faulted theirs in 4 KiB at a time, 15 ms on the cube).
+    for(std::size_t v = 0; v < n; ++v)
+      ++member_begin_[block_[v] + 1];
+    for(std::size_t b = 0; b < count_; ++b)
+      member_begin_[b + 1] += member_begin_[b];
+    std::vector<std::size_t> next(member_begin_.begin(), member_begin_.end() - 1);
+    members_.resize(n);
+    for(std::size_t v = 0; v < n; ++v)
+      members_[next[block_[v]]++] = std::uint32_t(v);
+  }
+
+  template <int Dimension>
+  explicit Vertex_blocks(const Edge_graph<Dimension>& g) : Vertex_blocks(g.position)
+  {}
+
+  std::size_t count() const { return count_; }
+  std::size_t number_of_scopes() const { return 2 * count_; }
+  std::size_t block(std::uint32_t v) const { return block_[v]; }
+  std::size_t rest() const { return 2 * count_ - 1; }
+
+  std::size_t scope(std::uint32_t u, std::uint32_t v) const
+  {
+    std::size_t a = block_[u], b = block_[v];
+    if(a > b)
+      std::swap(a, b);
+    return a == b ? a : (b == a + 1 ? count_ + a : rest());
+  }
+
+  /// The vertices of block `b`, by increasing number.
+  Vertex_range members(std::size_t b) const
+  {
+    return Vertex_range(members_.data() + member_begin_[b], members_.data() + member_begin_[b + 1]);
+  }
+
+  /// Whether the numbering follows the blocks: the numbers of each block's
+  /// vertices span at most twice as many numbers as it has vertices, on
+  /// average (a structured grid numbered along the slabs' axis; not a Mesh_3
+  /// triangulation, numbered in insertion order). A block's vertex data then
+  /// fit in a smaller part of the memory.
+  bool numbering_follows_blocks() const
+  {
+    std::size_t span = 0, size = 0;
+    for(std::size_t b = 0; b < count_; ++b) {
+      const Vertex_range m = members(b);
+      if(!m.empty()) {
+        span += std::size_t(m.back() - m.front()) + 1;
+        size += m.size();
+      }
+    }
+    return span <= 2 * size;
+  }
+
+  /// Whether the smallest sizes of `h` lie in few blocks: more than half of
+  /// the blocks have no size within twice the smallest. A front from those
+  /// few then crosses the others one round at a time, and each block it
+  /// reaches redoes the work of its first round (the seed's example 1 on the
+  /// million-vertex cube: a slab of small z-sizes across the blocks' axis,
+  /// graded no faster on two threads than on one).
+  template <class Sizes>
+  bool smallest_sizes_in_few_blocks(const Sizes& h) const
+  {
+    std::vector<double> smallest(count_, std::numeric_limits<double>::infinity());
+    for_each_index_in_parallel(count_, [&](std::size_t b) {
+      for(const std::uint32_t v : members(b))
+        smallest[b] = (std::min)(smallest[b], double(h[v]));
+    });
+    const double least = *std::min_element(smallest.begin(), smallest.end());
+    const std::size_t far = std::size_t(
+      std::count_if(smallest.begin(), smallest.end(), [&](double s) { return s > 2 * least; }));
+    return 2 * far > count_;
+  }
+
+  /// The scopes of phase 0 (insides), 1 (even seams), 2 (odd seams), 3 (rest).
+  std::vector<std::size_t> scopes_of_phase(int phase) const
+  {
+    std::vector<std::size_t> scopes;
+    if(phase == 0)
+      for(std::size_t b = 0; b < count_; ++b)
+        scopes.push_back(b);
+    else if(phase == 1 || phase == 2)
+      for(std::size_t b = std::size_t(phase - 1); b + 1 < count_; b += 2)
+        scopes.push_back(count_ + b);
+    else if(count_ > 1)
+      scopes.push_back(rest());
+    return scopes;
+  }
+
+private:
+  std::size_t count_;
+  Mapped_vector<unsigned char> block_; // block of each vertex
+  std::vector<std::size_t> member_begin_; // block b's members: [member_begin_[b], member_begin_[b + 1])
+  Mapped_vector<std::uint32_t> members_;
+};
+
+} // namespace internal
+} // namespace Mesh_gradation
+} // namespace CGAL
+
+#endif // CGAL_MESH_GRADATION_INTERNAL_VERTEX_BLOCKS_H
