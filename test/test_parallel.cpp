@@ -482,6 +482,9 @@ TEST_CASE("the blocks are the quantile slabs, and a parallel snapshot is the ser
   const Serial_snapshot serial(g, dnp, "test");
   const Parallel_snapshot parallel = on_threads(2, [&] { return Parallel_snapshot(g, dnp, "test"); });
   CHECK(serial.graph.row_begin == parallel.graph.row_begin && serial.graph.arc_target == parallel.graph.arc_target);
+  // Its arcs placed by 3 threads, each reading all the edges for its rows: still the same rows.
+  const Parallel_snapshot three = on_threads(3, [&] { return Parallel_snapshot(g, dnp, "test"); });
+  CHECK(serial.graph.row_begin == three.graph.row_begin && serial.graph.arc_target == three.graph.arc_target);
   // Each row sorted, without repeats or loops, and one arc per edge end.
   std::size_t arcs = 0, unsorted = 0;
   for(std::size_t u = 0; u < serial.number_of_vertices(); ++u)

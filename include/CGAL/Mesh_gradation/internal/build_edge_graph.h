@@ -6,9 +6,9 @@
 // one over the edges, then compressed rows sorted by neighbour number,
 // without duplicate edges or loops.
 // Lengths are not stored (see Edge_graph.h). In a parallel call, the points
-// are read and the rows sorted on several threads, and work that needs only
-// the points runs beside the edge pass, which the mesh's traits do on one
-// thread; the result is the same.
+// are read, the arcs placed in their rows and the rows sorted on several
+// threads, and work that needs only the points runs beside the enumeration of
+// the edges, which the mesh's traits do on one thread; the result is the same.
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_BUILD_EDGE_GRAPH_H
 #define CGAL_MESH_GRADATION_INTERNAL_BUILD_EDGE_GRAPH_H
@@ -39,9 +39,9 @@ namespace internal {
 
 /// Fills `graph` and `vertex_list` (the descriptors, by number). The vertices
 /// and edges are enumerated on the calling thread; with `Parallel`, the
-/// points are read and the rows sorted on several, and `beside_edges()`
-/// (which may read `graph.position` only) runs on another thread during the
-/// edge pass; without, after it.
+/// points are read, the arcs placed and the rows sorted on several, and
+/// `beside_edges()` (which may read `graph.position` only) runs on another
+/// thread during the edge pass; without, after it.
 template <int Dimension, class Traits, bool Parallel, class Graph, class VertexPointMap, class GeomTraits,
           class Numbering, class BesideEdges>
 void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTraits& gt,
@@ -138,10 +138,27 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
     // meshes enumerate edges nearly sorted, and sorting a sorted row is free.
     for(std::size_t i = 0; i < n; ++i)
       row[i + 1] += row[i];
-    target.resize(row[n]); // unwritten: the loop below writes each entry once
-    for(auto e = pairs.rbegin(); e != pairs.rend(); ++e) {
-      target[--row[e->second + 1]] = e->first;
-      target[--row[e->first + 1]] = e->second;
+    target.resize(row[n]); // unwritten: the loops below write each entry once
+    // With `Parallel`, each thread reads all the pairs, last to first, and
+    // places only the arcs of its own rows: the rows are those of one pass,
+    // whatever the threads, and the random writes (100 ms of a million-point
+    // Delaunay mesh's snapshot) are shared.
+    const std::size_t parts = Parallel ? (std::min)(number_of_threads(), std::size_t(8)) : 1;
+    if(parts > 1) {
+      for_each_index_in_parallel(parts, [&](std::size_t part) {
+        const Id first_row = Id(part * n / parts), last_row = Id((part + 1) * n / parts);
+        for(auto e = pairs.rbegin(); e != pairs.rend(); ++e) {
+          if(e->second >= first_row && e->second < last_row)
+            target[--row[e->second + 1]] = e->first;
+          if(e->first >= first_row && e->first < last_row)
+            target[--row[e->first + 1]] = e->second;
+        }
+      });
+    } else {
+      for(auto e = pairs.rbegin(); e != pairs.rend(); ++e) {
+        target[--row[e->second + 1]] = e->first;
+        target[--row[e->first + 1]] = e->second;
+      }
     }
   };
   if constexpr(Parallel)

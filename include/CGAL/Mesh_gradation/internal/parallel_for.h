@@ -13,9 +13,11 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
+#include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 #endif
 
+#include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <exception>
@@ -23,6 +25,16 @@
 namespace CGAL {
 namespace Mesh_gradation {
 namespace internal {
+
+/// How many threads TBB gives a parallel loop here (1 without TBB).
+inline std::size_t number_of_threads()
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  return std::size_t((std::max)(1, tbb::this_task_arena::max_concurrency()));
+#else
+  return 1;
+#endif
+}
 
 /// Calls f(i) for i in [0, k), on as many threads as TBB gives.
 template <class F>
