@@ -63,9 +63,10 @@ struct Graph_parameters
 };
 
 /// The snapshot of a graph, with the descriptors of its vertices by number.
-/// With `Parallel`, its rows are sorted on several threads (same result), and
-/// its vertices cut into the blocks of the parallel traversal, beside the
-/// edge pass (13 ms of a 270 ms call on the million-vertex cube).
+/// With `Parallel`, its arcs are placed and its rows sorted on several
+/// threads (same result), and its vertices cut into the blocks of the
+/// parallel traversal beside the edge pass (13 ms of a 270 ms call on the
+/// million-vertex cube).
 template <class Graph, class NamedParameters, bool Parallel = false>
 struct Graph_snapshot
 {
