@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The loop shapes the parallel code needs: over indices, over ranges of
-// vertices, and two calls at once; and the first index a loop found wrong.
+// vertices, two calls at once, and one call beside the calling thread's
+// work; counts, and the first index a loop found wrong.
 // On TBB when it is linked (CGAL_LINKED_WITH_TBB), sequential otherwise, so
 // that callers need no #ifdef of their own.
 
