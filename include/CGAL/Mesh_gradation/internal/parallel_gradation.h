@@ -97,8 +97,7 @@ bool run_rounds(const Vertex_blocks& blocks, std::size_t maximum_visits, std::si
 /// the processing order (see the top of this file), on the blocks of `g`.
 template <class Law, int Dimension, class GrowthRate, class Progress>
 Worklist_result run_worklist_in_parallel(const Edge_graph<Dimension>& g, const Vertex_blocks& blocks,
-                                         const Edge_table& edges,
-                                         const Law& law, const Gradation_settings& settings,
+                                         const Edge_table& edges, const Law& law, const Gradation_settings& settings,
                                          const GrowthRate& rate, const std::vector<unsigned char>& frozen,
                                          const std::vector<unsigned char>& changed,
                                          std::vector<typename Law::Metric>& values,
