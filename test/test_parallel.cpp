@@ -31,6 +31,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <random>
 #include <stdexcept>
@@ -419,7 +420,7 @@ TEST_CASE("the visit cap stops a parallel run, the same way on any number of thr
   CHECK(count_differences(one.M, two.M) == 0);
 }
 
-TEST_CASE("the blocks are the quantile slabs, and a parallel snapshot is the serial one")
+TEST_CASE("the blocks are the quantile slabs, and a parallel snapshot is the serial one, renumbered or not")
 {
   // The cube has 41 distinct values per coordinate (ties at every bound);
   // the Delaunay points have none. Oracle: the sorted coordinates.
@@ -480,11 +481,42 @@ TEST_CASE("the blocks are the quantile slabs, and a parallel snapshot is the ser
   typedef MG::internal::Graph_snapshot<graph_helpers::Graph, decltype(dnp)> Serial_snapshot;
   typedef MG::internal::Graph_snapshot<graph_helpers::Graph, decltype(dnp), true> Parallel_snapshot;
   const Serial_snapshot serial(g, dnp, "test");
+  // Its numbering is random, not along the blocks: a parallel snapshot
+  // renumbers the vertices block after block, each block's in increasing
+  // order, and is otherwise the serial one, on any number of threads.
+  const auto is_serial_renumbered = [&](const Parallel_snapshot& p) {
+    const auto& old = p.graph_number;
+    const std::size_t n = serial.number_of_vertices();
+    bool same = old.size() == n && p.number_of_vertices() == n && p.blocks.renumbered() &&
+                p.graph.number_of_arcs() == serial.graph.number_of_arcs();
+    for(std::uint32_t i = 0; same && i < n; ++i) {
+      same = p.vertices[i] == serial.vertices[old[i]] && p.graph.position[i] == serial.graph.position[old[i]] &&
+             p.number_in_graph(i) == old[i] &&
+             (i == 0 || p.blocks.block(i - 1) < p.blocks.block(i) ||
+              (p.blocks.block(i - 1) == p.blocks.block(i) && old[i - 1] < old[i]));
+      std::vector<std::uint32_t> row;
+      for(std::size_t a = p.graph.row_begin[i]; a < p.graph.row_begin[i + 1]; ++a) {
+        same = same && (a == p.graph.row_begin[i] || p.graph.arc_target[a - 1] < p.graph.arc_target[a]);
+        row.push_back(old[p.graph.arc_target[a]]);
+      }
+      std::sort(row.begin(), row.end());
+      same = same && std::equal(row.begin(), row.end(), serial.graph.arc_target.begin() + std::ptrdiff_t(serial.graph.row_begin[old[i]]),
+                                serial.graph.arc_target.begin() + std::ptrdiff_t(serial.graph.row_begin[old[i] + 1]));
+    }
+    return same;
+  };
   const Parallel_snapshot parallel = on_threads(2, [&] { return Parallel_snapshot(g, dnp, "test"); });
-  CHECK(serial.graph.row_begin == parallel.graph.row_begin && serial.graph.arc_target == parallel.graph.arc_target);
+  CHECK(is_serial_renumbered(parallel) && serial.graph_number.empty());
   // Its arcs placed by 3 threads, each reading all the edges for its rows: still the same rows.
   const Parallel_snapshot three = on_threads(3, [&] { return Parallel_snapshot(g, dnp, "test"); });
-  CHECK(serial.graph.row_begin == three.graph.row_begin && serial.graph.arc_target == three.graph.arc_target);
+  CHECK(is_serial_renumbered(three) && three.graph_number == parallel.graph_number &&
+        three.graph.arc_target == parallel.graph.arc_target);
+  // The cube's numbering follows the blocks: the parallel snapshot keeps it, and is the serial one.
+  const MG::internal::Graph_snapshot<Cube_mesh, decltype(np), true> cube_parallel =
+    on_threads(2, [&] { return MG::internal::Graph_snapshot<Cube_mesh, decltype(np), true>(cube, np, "test"); });
+  CHECK(cube_parallel.graph_number.empty() && !cube_parallel.blocks.renumbered() &&
+        cube_parallel.graph.row_begin == cube_snapshot.graph.row_begin &&
+        cube_parallel.graph.arc_target == cube_snapshot.graph.arc_target);
   // Each row sorted, without repeats or loops, and one arc per edge end.
   std::size_t arcs = 0, unsorted = 0;
   for(std::size_t u = 0; u < serial.number_of_vertices(); ++u)
@@ -501,12 +533,116 @@ TEST_CASE("the blocks are the quantile slabs, and a parallel snapshot is the ser
   const std::vector<std::size_t> delaunay_blocks = expected_blocks(serial.graph, 4);
   CHECK(blocks_of(serial.graph, 2) == delaunay_blocks);
   // The parallel snapshot cut the same blocks beside its edge pass; the serial one cut none.
-  std::vector<std::size_t> snapshot_blocks;
+  std::vector<std::size_t> snapshot_blocks(parallel.number_of_vertices());
   for(std::uint32_t v = 0; v < parallel.number_of_vertices(); ++v)
-    snapshot_blocks.push_back(parallel.blocks.block(v));
+    snapshot_blocks[parallel.number_in_graph(v)] = parallel.blocks.block(v);
   CHECK(snapshot_blocks == delaunay_blocks && parallel.blocks.count() == 4 && serial.blocks.count() == 0);
   for(std::size_t b = 0; b < 4; ++b) // no ties: equal slabs
     CHECK(std::size_t(std::count(delaunay_blocks.begin(), delaunay_blocks.end(), b)) == d.points.size() / 4);
+}
+
+TEST_CASE("a renumbered parallel call names vertices and calls hooks in the graph's numbering")
+{
+  // A random numbering: the parallel snapshot renumbers the vertices block
+  // after block. Two bad vertices, `early` (a small number, in the last
+  // block) and `late` (a large one, in the first block): the renumbered
+  // snapshot meets `late` first, and every error must still name `early`, as
+  // a sequential call does.
+  const Shuffled_delaunay d(20000, 29);
+  const std::size_t n = d.points.size();
+  const auto points = graph_helpers::point_map(d.points, d.g);
+  const auto np = MG::parameters::vertex_point_map(points).gradation_ratio(1.5);
+  typedef MG::internal::Graph_snapshot<graph_helpers::Graph, decltype(np), true> Parallel_snapshot;
+  const Parallel_snapshot snapshot = on_threads(2, [&] { return Parallel_snapshot(d.g, np, "test"); });
+  CHECK(!snapshot.graph_number.empty() && snapshot.blocks.count() == 3);
+  std::size_t late = 0, early = n;
+  for(std::uint32_t i = 0; i < n; ++i) {
+    const std::size_t number = snapshot.number_in_graph(i);
+    if(snapshot.blocks.block(i) == 0 && number > late)
+      late = number;
+    if(snapshot.blocks.block(i) == 2 && number < early)
+      early = number;
+  }
+  CHECK(early < late);
+  if(early >= late)
+    return;
+  const auto index = get(boost::vertex_index, d.g);
+  const std::string named = "vertex " + std::to_string(early) + " at (";
+
+  // Both calls name `early`, and write nothing.
+  const auto errors_name_early = [&](auto&& grade) {
+    for(const bool parallel : {false, true}) {
+      std::size_t vertex = MG::Invalid_input_error::no_vertex;
+      std::string what;
+      try {
+        on_threads(2, [&] { return grade(parallel); });
+      } catch(const MG::Invalid_input_error& e) {
+        vertex = e.vertex_index();
+        what = e.what();
+      }
+      CHECK(vertex == early && what.find(named) != std::string::npos);
+    }
+  };
+  const std::vector<double> input = random_sizes(n, 31);
+  std::vector<double> bad = input;
+  bad[late] = -1.;
+  bad[early] = std::nan("");
+  errors_name_early([&](bool parallel) {
+    std::vector<double> h = bad;
+    const auto map = boost::make_iterator_property_map(h.begin(), index);
+    const MG::Gradation_report r = parallel ? MG::grade_size_field<CGAL::Parallel_tag>(d.g, map, np)
+                                            : MG::grade_size_field(d.g, map, np);
+    return r;
+  });
+  std::vector<double> ratio(n, 1.5);
+  ratio[late] = ratio[early] = 0.5;
+  errors_name_early([&](bool parallel) {
+    std::vector<double> h = input;
+    const auto map = boost::make_iterator_property_map(h.begin(), index);
+    const auto rnp = np.vertex_gradation_ratio_map(boost::make_iterator_property_map(ratio.begin(), index));
+    return parallel ? MG::grade_size_field<CGAL::Parallel_tag>(d.g, map, rnp) : MG::grade_size_field(d.g, map, rnp);
+  });
+  std::map<std::size_t, double> missing; // an associative map without `late` and `early`
+  for(std::size_t v = 0; v < n; ++v)
+    if(v != late && v != early)
+      missing[v] = input[v];
+  errors_name_early([&](bool parallel) {
+    std::map<std::size_t, double> h = missing;
+    boost::associative_property_map<std::map<std::size_t, double> > map(h);
+    const MG::Gradation_report r = parallel ? MG::grade_size_field<CGAL::Parallel_tag>(d.g, map, np)
+                                            : MG::grade_size_field(d.g, map, np);
+    CHECK(h.size() == missing.size());
+    return r;
+  });
+  std::vector<Metric> metrics;
+  for(const auto& p : d.points)
+    metrics.push_back(diagonal_metric(example_1_sizes(Cube_mesh::Point(p.x(), p.y(), p.z()))));
+  metrics[late] = -Metric::Identity();
+  metrics[early](0, 0) = std::nan("");
+  errors_name_early([&](bool parallel) {
+    std::vector<Metric> M = metrics;
+    const auto map = graph_helpers::vector_map(M, d.g);
+    return parallel ? MG::grade_metric_field<CGAL::Parallel_tag>(d.g, map, np) : MG::grade_metric_field(d.g, map, np);
+  });
+
+  // With a visitor, the hooks see the vertices in the graph's order, as in a
+  // sequential call.
+  struct Recorder : MG::Gradation_visitor_base
+  {
+    std::vector<std::size_t> modified;
+    void on_vertex_modified(std::size_t v, double, double) { modified.push_back(v); }
+  };
+  Recorder serial_hooks, parallel_hooks;
+  std::vector<double> serial = input, parallel = input;
+  MG::grade_size_field(d.g, boost::make_iterator_property_map(serial.begin(), index),
+                       np.visitor(std::ref(serial_hooks)));
+  on_threads(2, [&] {
+    return MG::grade_size_field<CGAL::Parallel_tag>(d.g, boost::make_iterator_property_map(parallel.begin(), index),
+                                                    np.visitor(std::ref(parallel_hooks)));
+  });
+  CHECK(count_differences(serial, parallel) == 0 && serial_hooks.modified.size() > n / 10);
+  CHECK(parallel_hooks.modified == serial_hooks.modified);
+  CHECK(std::is_sorted(parallel_hooks.modified.begin(), parallel_hooks.modified.end()));
 }
 
 TEST_CASE("loop helpers: the first index, counts, and which error run_beside() throws")

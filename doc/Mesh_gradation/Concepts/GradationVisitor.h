@@ -59,7 +59,8 @@ public:
   /// `after` has been written to the caller's map; `before` is the input value.
   /// For `grade_size_field()` both are `double`; for `grade_metric_field()` they
   /// are the kernel's `Metric` (`before` symmetrized if the input was not exactly
-  /// symmetric).
+  /// symmetric). The vertices come in the order of the graph's enumeration, with
+  /// either concurrency tag.
   template <class VertexDescriptor, class Value>
   void on_vertex_modified(const VertexDescriptor& v, const Value& before, const Value& after);
 

@@ -325,16 +325,18 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
     }
   });
   if(first_invalid != none) {
-    const std::size_t i = first_invalid;
+    const std::size_t i = snapshot.first_in_graph(
+      first_invalid, [&](std::size_t j) { return !kernel.check(get(metrics, snapshot.vertices[j])).empty(); });
     const std::string problem = kernel.check(get(metrics, snapshot.vertices[i]));
     if(problem.empty())
       throw Invalid_input_error(std::string(function_name) +
                                   ": the metric kernel's check() gave two answers for one tensor",
                                 "metric_kernel");
     const auto& p = snapshot.graph.position[i];
-    throw Invalid_input_error(std::string(function_name) + ": the metric of " + internal::describe_vertex(i, p) + " " +
-                                problem,
-                              "metrics", i, {p.begin(), p.end()});
+    const std::size_t number = snapshot.number_in_graph(i);
+    throw Invalid_input_error(std::string(function_name) + ": the metric of " + internal::describe_vertex(number, p) +
+                                " " + problem,
+                              "metrics", number, {p.begin(), p.end()});
   }
   if(first_not_diagonal != none) {
     per_axis = false;
@@ -391,30 +393,31 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
   // untouched. (Fuzzing once reached it with an indefinite input that the
   // double eigen-solver called positive; check() now decides such tensors in
   // long double. Sizes spanning more than about 1e19 on one edge can still.)
-  const std::size_t non_finite = internal::first_index<parallel>(
-    n, [&](std::size_t i) { return per_axis ? !axes.finite_metric(i) : !values[i].allFinite(); });
+  const auto not_finite = [&](std::size_t i) { return per_axis ? !axes.finite_metric(i) : !values[i].allFinite(); };
+  std::size_t non_finite = internal::first_index<parallel>(n, not_finite);
   if(non_finite < n) {
+    non_finite = snapshot.first_in_graph(non_finite, not_finite);
     const auto& p = snapshot.graph.position[non_finite];
+    const std::size_t number = snapshot.number_in_graph(non_finite);
     throw Invalid_input_error(std::string(function_name) + ": the graded metric of " +
-                                internal::describe_vertex(non_finite, p) +
+                                internal::describe_vertex(number, p) +
                                 " is not finite: the tensor algebra failed on the sizes around it (too many orders"
                                 " of magnitude apart); nothing was written",
-                              "metrics", non_finite, {p.begin(), p.end()});
+                              "metrics", number, {p.begin(), p.end()});
   }
   // Commit: only now is the caller's map written, and only where a tensor
   // changed. The input is read again rather than kept (72 bytes per vertex):
   // nothing has been written yet. In a parallel call without a visitor, on
   // several threads.
-  report.modified_vertices =
-    internal::count_indices<parallel && !internal::has_visitor<NamedParameters>()>(n, [&](std::size_t i) {
-      const Metric input = symmetric(get(metrics, snapshot.vertices[i]));
-      const Metric graded = per_axis ? axes.graded_metric(kernel, input, i, settings.change_tolerance) : values[i];
-      if(graded == input)
-        return false;
-      put(metrics, snapshot.vertices[i], graded);
-      visitor.on_vertex_modified(snapshot.vertices[i], input, graded);
-      return true;
-    });
+  report.modified_vertices = internal::commit_result<parallel, NamedParameters>(snapshot, [&](std::size_t i) {
+    const Metric input = symmetric(get(metrics, snapshot.vertices[i]));
+    const Metric graded = per_axis ? axes.graded_metric(kernel, input, i, settings.change_tolerance) : values[i];
+    if(graded == input)
+      return false;
+    put(metrics, snapshot.vertices[i], graded);
+    visitor.on_vertex_modified(snapshot.vertices[i], input, graded);
+    return true;
+  });
   visitor.on_finished(report);
   return report;
 }

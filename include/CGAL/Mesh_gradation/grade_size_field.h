@@ -204,15 +204,20 @@ Gradation_report grade_size_field(const Graph& g, SizeMap sizes,
   std::vector<double> h;
   internal::reserve_on_huge_pages(h, n);
   h.resize(n);
+  const auto bad_size = [](double x) { return !(x > 0.) || !std::isfinite(x); };
   for(std::size_t i = 0; i < n; ++i) {
     h[i] = CGAL::to_double(get(sizes, snapshot.vertices[i]));
-    if(validate && (!(h[i] > 0.) || !std::isfinite(h[i])))
-      throw Invalid_input_error(std::string(function_name) + ": " +
-                                  internal::describe_vertex(i, snapshot.graph.position[i]) +
-                                  " has size " + internal::describe_value(h[i]) +
+    if(validate && bad_size(h[i])) {
+      const std::size_t j = snapshot.first_in_graph(
+        i, [&](std::size_t k) { return bad_size(CGAL::to_double(get(sizes, snapshot.vertices[k]))); });
+      const auto& p = snapshot.graph.position[j];
+      const std::size_t number = snapshot.number_in_graph(j);
+      throw Invalid_input_error(std::string(function_name) + ": " + internal::describe_vertex(number, p) +
+                                  " has size " +
+                                  internal::describe_value(CGAL::to_double(get(sizes, snapshot.vertices[j]))) +
                                   "; sizes must be finite and > 0",
-                                "sizes", i,
-                                {snapshot.graph.position[i].begin(), snapshot.graph.position[i].end()});
+                                "sizes", number, {p.begin(), p.end()});
+    }
   }
   const std::vector<unsigned char> frozen = internal::frozen_flags(snapshot, np, function_name);
   std::vector<unsigned char> seeds = internal::changed_flags(snapshot, np, function_name);
@@ -252,15 +257,14 @@ Gradation_report grade_size_field(const Graph& g, SizeMap sizes,
   // changed. The input is read again rather than kept (8 bytes per vertex):
   // nothing has been written yet. In a parallel call without a visitor, on
   // several threads.
-  report.modified_vertices =
-    internal::count_indices<parallel && !internal::has_visitor<NamedParameters>()>(n, [&](std::size_t i) {
-      const double input = CGAL::to_double(get(sizes, snapshot.vertices[i]));
-      if(h[i] == input)
-        return false;
-      put(sizes, snapshot.vertices[i], Size(h[i]));
-      visitor.on_vertex_modified(snapshot.vertices[i], input, h[i]);
-      return true;
-    });
+  report.modified_vertices = internal::commit_result<parallel, NamedParameters>(snapshot, [&](std::size_t i) {
+    const double input = CGAL::to_double(get(sizes, snapshot.vertices[i]));
+    if(h[i] == input)
+      return false;
+    put(sizes, snapshot.vertices[i], Size(h[i]));
+    visitor.on_vertex_modified(snapshot.vertices[i], input, h[i]);
+    return true;
+  });
   visitor.on_progress(report.edge_visits, 0);
   visitor.on_finished(report);
   return report;

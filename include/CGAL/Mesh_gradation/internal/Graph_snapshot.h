@@ -21,6 +21,8 @@
 
 #include <boost/property_map/property_map.hpp>
 
+#include <cstddef>
+#include <cstdint>
 #include <type_traits>
 #include <vector>
 
@@ -66,7 +68,11 @@ struct Graph_parameters
 /// With `Parallel`, its arcs are placed and its rows sorted on several
 /// threads (same result), and its vertices cut into the blocks of the
 /// parallel traversal beside the edge pass (13 ms of a 270 ms call on the
-/// million-vertex cube).
+/// million-vertex cube). Where the graph's numbering does not follow the
+/// blocks, the vertices are then numbered block after block, so that each
+/// block's data lie together (the parallel grading of rotated ellipsoids on
+/// a million-point Delaunay mesh: 24.1 -> 21.7 s); `graph_number` keeps the
+/// graph's numbers, which errors name and visitors see in order.
 template <class Graph, class NamedParameters, bool Parallel = false>
 struct Graph_snapshot
 {
@@ -79,6 +85,9 @@ struct Graph_snapshot
   Edge_graph<dimension> graph;
   Mapped_vector<vertex_descriptor> vertices;
   Vertex_blocks blocks; // with Parallel only
+  // The number in the graph's enumeration, by number, where the snapshot
+  // renumbered the vertices block after block; empty where it did not.
+  Mapped_vector<std::uint32_t> graph_number;
 
   Graph_snapshot(const Graph& g, const NamedParameters& np, const char* function_name)
   {
@@ -90,18 +99,57 @@ struct Graph_snapshot
       if constexpr(Parallel)
         blocks = Vertex_blocks(graph.position);
     };
+    const auto renumber = [this]() -> const Mapped_vector<std::uint32_t>& {
+      if constexpr(Parallel)
+        if(!blocks.numbering_follows_blocks())
+          graph_number = blocks.renumber_block_after_block();
+      return graph_number;
+    };
     if constexpr(Parameters::has_index_map) {
       Numbering numbering(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_index));
       build_edge_graph<dimension, Traits, Parallel>(g, vpm, gt, numbering, function_name, vertices, graph,
-                                                    cut_blocks);
+                                                    cut_blocks, renumber);
     } else {
       Numbering numbering;
       build_edge_graph<dimension, Traits, Parallel>(g, vpm, gt, numbering, function_name, vertices, graph,
-                                                    cut_blocks);
+                                                    cut_blocks, renumber);
     }
   }
 
   std::size_t number_of_vertices() const { return vertices.size(); }
+
+  /// The number of vertex i in the graph's enumeration, as errors name it.
+  std::size_t number_in_graph(std::size_t i) const { return graph_number.empty() ? i : graph_number[i]; }
+
+  /// Of `found` and the vertices for which `bad(i)` holds, the first in the
+  /// graph's enumeration: an error names the vertex a sequential call names.
+  template <class Bad>
+  std::size_t first_in_graph(std::size_t found, const Bad& bad) const
+  {
+    for(std::size_t i = 0; i < graph_number.size(); ++i)
+      if(graph_number[i] < graph_number[found] && bad(i))
+        found = i;
+    return found;
+  }
+
+  /// The vertices, by number, in the order of the graph's enumeration, where
+  /// the snapshot renumbered them; empty where it did not.
+  Mapped_vector<std::uint32_t> graph_order() const
+  {
+    Mapped_vector<std::uint32_t> order(graph_number.size());
+    for(std::size_t i = 0; i < order.size(); ++i)
+      order[graph_number[i]] = std::uint32_t(i);
+    return order;
+  }
+
+  /// Calls `f(i)` for every vertex, in the order of the graph's enumeration.
+  template <class F>
+  void for_each_in_graph_order(const F& f) const
+  {
+    const Mapped_vector<std::uint32_t> order = graph_order();
+    for(std::size_t j = 0; j < number_of_vertices(); ++j)
+      f(order.empty() ? j : std::size_t(order[j]));
+  }
 };
 
 } // namespace internal

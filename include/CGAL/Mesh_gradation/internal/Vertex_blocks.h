@@ -160,6 +160,26 @@ public:
     return span <= 2 * size;
   }
 
+  /// Renumbers the vertices block after block, each block's in increasing
+  /// order, so that every block's numbers are consecutive and the numbering
+  /// follows the blocks. Returns the old numbers, by new number.
+  Mapped_vector<std::uint32_t> renumber_block_after_block()
+  {
+    renumbered_ = true;
+    Mapped_vector<std::uint32_t> old_number = std::move(members_);
+    members_.resize(old_number.size()); // unwritten: filled below
+    for_each_index_in_parallel(count_, [&](std::size_t b) {
+      for(std::size_t v = member_begin_[b]; v < member_begin_[b + 1]; ++v) {
+        members_[v] = std::uint32_t(v);
+        block_[v] = static_cast<unsigned char>(b);
+      }
+    });
+    return old_number;
+  }
+
+  /// Whether renumber_block_after_block() was called.
+  bool renumbered() const { return renumbered_; }
+
   /// Whether the smallest sizes of `h` lie in few blocks: more than half of
   /// the blocks have no size within twice the smallest. A front from those
   /// few then crosses the others one round at a time, and each block it
@@ -200,6 +220,7 @@ private:
   Mapped_vector<unsigned char> block_; // block of each vertex
   std::vector<std::size_t> member_begin_; // block b's members: [member_begin_[b], member_begin_[b + 1])
   Mapped_vector<std::uint32_t> members_;
+  bool renumbered_ = false;
 };
 
 } // namespace internal

@@ -8,7 +8,8 @@
 // Lengths are not stored (see Edge_graph.h). In a parallel call, the points
 // are read, the arcs placed in their rows and the rows sorted on several
 // threads, and work that needs only the points runs beside the enumeration of
-// the edges, which the mesh's traits do on one thread; the result is the same.
+// the edges, which the mesh's traits do on one thread; the result is the same,
+// or the same renumbered if the caller asks for it (Graph_snapshot.h).
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_BUILD_EDGE_GRAPH_H
 #define CGAL_MESH_GRADATION_INTERNAL_BUILD_EDGE_GRAPH_H
@@ -37,17 +38,54 @@ namespace CGAL {
 namespace Mesh_gradation {
 namespace internal {
 
+/// Moves the enumerated edges (`pairs`), the degrees (`degree[u + 1]`), the
+/// descriptors and the points to the numbering given as the old numbers by
+/// new number, on several threads.
+template <class Id, class Pairs, class Descriptors, class Positions>
+void renumber_pairs(const Mapped_vector<Id>& old_number, Pairs& pairs, Mapped_vector<std::size_t>& degree,
+                    Descriptors& vertex_list, Positions& position)
+{
+  const std::size_t n = old_number.size();
+  Mapped_vector<Id> new_number;
+  Mapped_vector<std::size_t> new_degree;
+  Descriptors new_list;
+  Positions new_position;
+  new_number.resize(n); // all unwritten: filled below
+  new_degree.resize(n + 1);
+  new_list.resize(n);
+  new_position.resize(n);
+  new_degree[0] = 0;
+  for_each_range_in_parallel(n, [&](std::size_t begin, std::size_t end) {
+    for(std::size_t i = begin; i < end; ++i) {
+      const Id old = old_number[i];
+      new_number[old] = Id(i);
+      new_degree[i + 1] = degree[old + 1];
+      new_list[i] = vertex_list[old];
+      new_position[i] = position[old];
+    }
+  });
+  for_each_range_in_parallel(pairs.size(), [&](std::size_t begin, std::size_t end) {
+    for(std::size_t e = begin; e < end; ++e)
+      pairs[e] = {new_number[pairs[e].first], new_number[pairs[e].second]};
+  });
+  degree = std::move(new_degree);
+  vertex_list = std::move(new_list);
+  position = std::move(new_position);
+}
+
 /// Fills `graph` and `vertex_list` (the descriptors, by number). The vertices
 /// and edges are enumerated on the calling thread; with `Parallel`, the
 /// points are read, the arcs placed and the rows sorted on several, and
 /// `beside_edges()` (which may read `graph.position` only) runs on another
-/// thread during the edge pass; without, after it.
+/// thread during the edge pass; without, after it. Then `renumber()` may
+/// return a new numbering, as the old numbers by new number (empty: the
+/// numbers stay those of the enumeration); the arcs are placed in it.
 template <int Dimension, class Traits, bool Parallel, class Graph, class VertexPointMap, class GeomTraits,
-          class Numbering, class BesideEdges>
+          class Numbering, class BesideEdges, class Renumber>
 void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTraits& gt,
                       Numbering& numbering, const char* function_name,
                       Mapped_vector<typename Traits::vertex_descriptor>& vertex_list,
-                      Edge_graph<Dimension>& graph, const BesideEdges& beside_edges)
+                      Edge_graph<Dimension>& graph, const BesideEdges& beside_edges, const Renumber& renumber)
 {
   typedef Metric_geometry<Dimension> Geometry;
   typedef std::uint32_t Id;
@@ -112,8 +150,8 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   // is written once and no scratch array is kept that can be avoided.
   auto& row = graph.row_begin;
   Mapped_vector<Id> target;
+  std::vector<std::pair<Id, Id>, Mapped_allocator<std::pair<Id, Id> > > pairs; // freed once placed
   const auto edge_pass = [&] {
-    std::vector<std::pair<Id, Id>, Mapped_allocator<std::pair<Id, Id> > > pairs; // freed with the pass
     reserve_on_huge_pages(pairs, 8 * n);
     assign_on_huge_pages(row, n + 1, std::size_t(0));
     Traits::for_each_edge(g, [&](const auto& a, const auto& b) {
@@ -131,35 +169,6 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
         ++row[v + 1];
       }
     });
-
-    // Compressed rows: row[u + 1] is first the end of row u, and each placed
-    // arc moves it down, so that it ends as the row's beginning, row[u]. Placing
-    // the edges last to first keeps them in enumeration order within each row:
-    // meshes enumerate edges nearly sorted, and sorting a sorted row is free.
-    for(std::size_t i = 0; i < n; ++i)
-      row[i + 1] += row[i];
-    target.resize(row[n]); // unwritten: the loops below write each entry once
-    // With `Parallel`, each thread reads all the pairs, last to first, and
-    // places only the arcs of its own rows: the rows are those of one pass,
-    // whatever the threads, and the random writes (100 ms of a million-point
-    // Delaunay mesh's snapshot) are shared.
-    const std::size_t parts = Parallel ? (std::min)(number_of_threads(), std::size_t(8)) : 1;
-    if(parts > 1) {
-      for_each_index_in_parallel(parts, [&](std::size_t part) {
-        const Id first_row = Id(part * n / parts), last_row = Id((part + 1) * n / parts);
-        for(auto e = pairs.rbegin(); e != pairs.rend(); ++e) {
-          if(e->second >= first_row && e->second < last_row)
-            target[--row[e->second + 1]] = e->first;
-          if(e->first >= first_row && e->first < last_row)
-            target[--row[e->first + 1]] = e->second;
-        }
-      });
-    } else {
-      for(auto e = pairs.rbegin(); e != pairs.rend(); ++e) {
-        target[--row[e->second + 1]] = e->first;
-        target[--row[e->first + 1]] = e->second;
-      }
-    }
   };
   if constexpr(Parallel)
     run_beside(edge_pass, beside_edges);
@@ -167,6 +176,39 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
     edge_pass();
     beside_edges();
   }
+  const Mapped_vector<Id>& old_number = renumber();
+  if(!old_number.empty())
+    renumber_pairs(old_number, pairs, row, vertex_list, graph.position);
+
+  // Compressed rows: row[u + 1] is first the end of row u, and each placed
+  // arc moves it down, so that it ends as the row's beginning, row[u]. Placing
+  // the edges last to first keeps them in enumeration order within each row:
+  // meshes enumerate edges nearly sorted, and sorting a sorted row is free.
+  for(std::size_t i = 0; i < n; ++i)
+    row[i + 1] += row[i];
+  target.resize(row[n]); // unwritten: the loops below write each entry once
+  // With `Parallel`, each thread reads all the pairs, last to first, and
+  // places only the arcs of its own rows: the rows are those of one pass,
+  // whatever the threads, and the random writes (100 ms of a million-point
+  // Delaunay mesh's snapshot) are shared.
+  const std::size_t parts = Parallel ? (std::min)(number_of_threads(), std::size_t(8)) : 1;
+  if(parts > 1) {
+    for_each_index_in_parallel(parts, [&](std::size_t part) {
+      const Id first_row = Id(part * n / parts), last_row = Id((part + 1) * n / parts);
+      for(auto e = pairs.rbegin(); e != pairs.rend(); ++e) {
+        if(e->second >= first_row && e->second < last_row)
+          target[--row[e->second + 1]] = e->first;
+        if(e->first >= first_row && e->first < last_row)
+          target[--row[e->first + 1]] = e->second;
+      }
+    });
+  } else {
+    for(auto e = pairs.rbegin(); e != pairs.rend(); ++e) {
+      target[--row[e->second + 1]] = e->first;
+      target[--row[e->first + 1]] = e->second;
+    }
+  }
+  decltype(pairs)().swap(pairs);
   // Now row[u + 1] is where row u begins: shift down by one.
   std::copy(row.begin() + 1, row.end(), row.begin());
   row[n] = target.size();

@@ -9,6 +9,8 @@
 #include <CGAL/Mesh_gradation/Invalid_input_error.h>
 #include <CGAL/Mesh_gradation/internal/Graph_snapshot.h>
 #include <CGAL/Mesh_gradation/internal/error_messages.h>
+#include <CGAL/Mesh_gradation/internal/huge_pages.h>
+#include <CGAL/Mesh_gradation/internal/parallel_for.h>
 #include <CGAL/Mesh_gradation/parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -18,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <functional>
 #include <iterator>
@@ -47,6 +50,23 @@ template <class NamedParameters>
 constexpr bool has_visitor()
 {
   return !CGAL::parameters::is_default_parameter<NamedParameters, CGAL::internal_np::visitor_t>::value;
+}
+
+/// Writes the result: `commit(i)` writes vertex i's value if it changed and
+/// says whether it did; returns how many it wrote. With a visitor, on the
+/// calling thread, in the graph's order (a renumbered parallel snapshot
+/// included), so that the hooks see what a sequential call shows them;
+/// without one, on several threads with `Parallel`.
+template <bool Parallel, class NamedParameters, class Snapshot, class Commit>
+std::size_t commit_result(const Snapshot& s, const Commit& commit)
+{
+  if constexpr(has_visitor<NamedParameters>()) {
+    std::size_t written = 0;
+    s.for_each_in_graph_order([&](std::size_t i) { written += commit(i) ? 1 : 0; });
+    return written;
+  } else {
+    return count_indices<Parallel>(s.number_of_vertices(), commit);
+  }
 }
 
 /// `validate_input(bool)`, default `true`: whether the per-vertex checks run
@@ -134,13 +154,24 @@ void check_keys_present(const Map& map, const Vertices& vertices, const char* pa
   }
 }
 
-/// The same for a per-vertex map, once the snapshot is taken (positions known).
+/// The same for a per-vertex map, once the snapshot is taken (positions
+/// known), in the graph's order.
 template <class Snapshot, class Map>
 void check_keys_present(const Snapshot& s, const Map& map, const char* parameter, const char* function_name)
 {
-  check_keys_present(map, s.vertices, parameter, function_name, [&](std::size_t i) {
-    return std::vector<double>(s.graph.position[i].begin(), s.graph.position[i].end());
-  });
+  if constexpr(Associative_map_container<Map>::value) {
+    const Mapped_vector<std::uint32_t> order = s.graph_order();
+    const auto at = [&](std::size_t i) { return order.empty() ? i : std::size_t(order[i]); };
+    Mapped_vector<typename Snapshot::vertex_descriptor> vertices;
+    if(!order.empty())
+      for(const std::uint32_t i : order)
+        vertices.push_back(s.vertices[i]);
+    check_keys_present(map, order.empty() ? s.vertices : vertices, parameter, function_name, [&](std::size_t i) {
+      return std::vector<double>(s.graph.position[at(i)].begin(), s.graph.position[at(i)].end());
+    });
+  } else {
+    (void)s, (void)map, (void)parameter, (void)function_name;
+  }
 }
 
 /// The point map, before the snapshot reads it (no position is known yet).
@@ -184,15 +215,19 @@ std::vector<double> checked_vertex_log_ratios(const Snapshot& s, const RatioMap&
   if(validate)
     check_keys_present(s, ratios, "vertex_gradation_ratio_map", function_name);
   std::vector<double> log_ratio(s.number_of_vertices());
+  const auto bad_ratio = [](double gamma) { return !(gamma > 1.) || !std::isfinite(gamma); };
   for(std::size_t i = 0; i < log_ratio.size(); ++i) {
     const double gamma = CGAL::to_double(get(ratios, s.vertices[i]));
-    if(validate && (!(gamma > 1.) || !std::isfinite(gamma)))
-      throw Invalid_input_error(std::string(function_name) + ": " +
-                                  describe_vertex(i, s.graph.position[i]) +
-                                  " has gradation ratio " + describe_value(gamma) +
+    if(validate && bad_ratio(gamma)) {
+      const std::size_t j = s.first_in_graph(
+        i, [&](std::size_t k) { return bad_ratio(CGAL::to_double(get(ratios, s.vertices[k]))); });
+      const auto& p = s.graph.position[j];
+      throw Invalid_input_error(std::string(function_name) + ": " + describe_vertex(s.number_in_graph(j), p) +
+                                  " has gradation ratio " +
+                                  describe_value(CGAL::to_double(get(ratios, s.vertices[j]))) +
                                   " in vertex_gradation_ratio_map; it must be finite and > 1",
-                                "vertex_gradation_ratio_map", i,
-                                {s.graph.position[i].begin(), s.graph.position[i].end()});
+                                "vertex_gradation_ratio_map", s.number_in_graph(j), {p.begin(), p.end()});
+    }
     log_ratio[i] = std::log(gamma);
   }
   return log_ratio;

@@ -164,17 +164,19 @@ struct Axis_sizes
 /// Grades a diagonal field in place: on each axis, the sizes by the exact
 /// Dijkstra, from `seeds` (empty: every vertex). With `Parallel`, on the
 /// `blocks` of the parallel snapshot (a sequential grading does not use them):
-///  - where the numbering follows the blocks, an axis is graded by the
+///  - where the graph's own numbering follows the blocks, an axis is graded by the
 ///    parallel Dijkstra (their smaller working sets: the grading alone 2.6
 ///    times faster than sequential on the million-vertex cube), unless its
 ///    smallest sizes lie in few blocks: such axes are graded by the sequential
 ///    Dijkstra, one after the other, beside the others (on the cube, the
 ///    example-1 field's z-axis: 59 ms on two threads, 55 on one);
-///  - elsewhere, the axes are graded at the same time, each by the sequential
-///    Dijkstra: there the parallel rounds examine twice the arcs, which on the
-///    Mesh_3 elephant (numbered in insertion order) made the whole call 1.3 to
-///    1.5 times slower than sequential; d axes at the same time on fewer
-///    cores leave a core idle at the end.
+///  - elsewhere (the snapshot renumbered the vertices block after block), the
+///    axes are graded at the same time, each by the sequential Dijkstra: such
+///    meshes' edges reach further across the slabs (half of a random
+///    Delaunay mesh's vertices lie on seams), and the parallel rounds examine
+///    about twice the arcs (example 1 on a million-point Delaunay mesh: 5.57
+///    visits per edge against 3.00, 1.00 s against 0.90); d axes at the same
+///    time on fewer cores leave a core idle at the end.
 /// Every way gives the sequential sizes bit for bit.
 /// Returns the edge visits: one per two arcs examined, so a full sequential
 /// grading visits each edge d times (once per axis).
@@ -188,7 +190,7 @@ std::size_t grade_per_axis(const Edge_graph<D>& graph, const Vertex_blocks& bloc
     arcs[k] = grade_sizes_exactly(graph, rate, frozen, field.size[k], seeds);
   };
   if constexpr(Parallel) {
-    if(blocks.numbering_follows_blocks()) {
+    if(blocks.numbering_follows_blocks() && !blocks.renumbered()) {
       const Parallel_size_grading<D> grade_in_parallel(graph, blocks);
       std::vector<std::size_t> spread, crossing;
       for(std::size_t k = 0; k < D; ++k)
