@@ -213,6 +213,37 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   std::copy(row.begin() + 1, row.end(), row.begin());
   row[n] = target.size();
 
+  // Rows that came unsorted (more than a quarter of every 64th: a Delaunay
+  // mesh's edges, or renumbered vertices) are sorted by transposing them:
+  // writing the arcs of rows 0, 1, 2, ... into the rows of their targets
+  // leaves each row sorted (the edges are symmetric, so the rows keep their
+  // arcs and sizes), in one more pass like the placement, split the same way
+  // (the million-point Delaunay mesh: 110 ms for sorting each row on 2
+  // threads). Nearly sorted rows (a structured mesh's) sort for free.
+  std::size_t sampled = 0, unsorted = 0;
+  for(std::size_t u = 0; u < n; u += 64, ++sampled)
+    unsorted += !std::is_sorted(target.begin() + std::ptrdiff_t(row[u]), target.begin() + std::ptrdiff_t(row[u + 1]));
+  const bool transpose = 4 * unsorted > sampled;
+  if(transpose) {
+    Mapped_vector<Id> transposed;
+    transposed.resize(target.size()); // unwritten: each entry written once below
+    {
+      Mapped_vector<std::size_t> next(row.begin(), row.end() - 1);
+      const auto transpose_part = [&](std::size_t part) {
+        const Id first_row = Id(part * n / parts), last_row = Id((part + 1) * n / parts);
+        for(std::size_t u = 0; u < n; ++u)
+          for(std::size_t a = row[u]; a < row[u + 1]; ++a)
+            if(target[a] >= first_row && target[a] < last_row)
+              transposed[next[target[a]]++] = Id(u);
+      };
+      if(parts > 1)
+        for_each_index_in_parallel(parts, transpose_part);
+      else
+        transpose_part(0);
+    }
+    target = std::move(transposed);
+  }
+
   // Each row sorted and deduplicated, its repeats overwritten by no_number
   // (no vertex has it), then moved down over the repeats of the rows before
   // it, so that row[] becomes the final offsets in place. Meshes that report
@@ -220,7 +251,8 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   for_each_range<Parallel>(n, [&](std::size_t first_row, std::size_t last_row) {
     for(std::size_t u = first_row; u < last_row; ++u) {
       const auto first = target.begin() + std::ptrdiff_t(row[u]), last = target.begin() + std::ptrdiff_t(row[u + 1]);
-      std::sort(first, last);
+      if(!transpose)
+        std::sort(first, last);
       std::fill(std::unique(first, last), last, Id(no_number));
     }
   });
