@@ -320,9 +320,10 @@ TEST_CASE("parallel tensors: the same on 1, 2 and 4 threads, and every invariant
 
 TEST_CASE("a diagonal field on a random numbering: the axes at the same time, the serial result")
 {
-  // The blocks' vertices are scattered through the numbers, so the axes are
-  // graded at the same time, each by the sequential Dijkstra: the serial
-  // result and visit count, on any number of threads.
+  // The blocks' vertices are scattered through the numbers, so the snapshot
+  // renumbers them and the axes are graded at the same time, each by the
+  // parallel Dijkstra on two halves: the serial result, and the same visit
+  // count on any number of threads.
   const Shuffled_delaunay d(20000, 23);
   const Cube_mesh cube(40);
   const auto cube_np = MG::parameters::gradation_ratio(1.5);
@@ -343,7 +344,8 @@ TEST_CASE("a diagonal field on a random numbering: the axes at the same time, th
   CHECK(count_differences(serial.M, one.M) == 0 && count_differences(serial.M, two.M) == 0);
   CHECK(serial.report.modified_vertices > input.size() / 10);
   CHECK(serial.report.edge_visits == 3 * serial.report.number_of_edges &&
-        one.report.edge_visits == serial.report.edge_visits && two.report.edge_visits == serial.report.edge_visits);
+        one.report.edge_visits == two.report.edge_visits && two.report.edge_visits > serial.report.edge_visits &&
+        two.report.edge_visits < 4 * serial.report.number_of_edges);
 }
 
 TEST_CASE("parallel tensors on random ellipsoids and a random numbering")
@@ -539,6 +541,16 @@ TEST_CASE("the blocks are the quantile slabs, and a parallel snapshot is the ser
   CHECK(snapshot_blocks == delaunay_blocks && parallel.blocks.count() == 4 && serial.blocks.count() == 0);
   for(std::size_t b = 0; b < 4; ++b) // no ties: equal slabs
     CHECK(std::size_t(std::count(delaunay_blocks.begin(), delaunay_blocks.end(), b)) == d.points.size() / 4);
+  // Merged into halves: blocks 0-1 and 2-3, their members in order.
+  const MG::internal::Vertex_blocks halves = parallel.blocks.merged(2);
+  bool merged = halves.count() == 2 && halves.renumbered() && parallel.blocks.merged(4).count() == 4;
+  std::vector<std::uint32_t> members;
+  for(std::size_t b = 0; b < 2; ++b)
+    for(const std::uint32_t v : halves.members(b)) {
+      merged = merged && halves.block(v) == b && parallel.blocks.block(v) / 2 == b;
+      members.push_back(v);
+    }
+  CHECK(merged && members.size() == d.points.size() && std::is_sorted(members.begin(), members.end()));
 }
 
 TEST_CASE("a renumbered parallel call names vertices and calls hooks in the graph's numbering")

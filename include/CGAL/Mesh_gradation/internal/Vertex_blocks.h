@@ -177,6 +177,28 @@ public:
     return old_number;
   }
 
+  /// The blocks merged into `parts` runs of consecutive blocks (none if
+  /// there are no more than `parts`): thicker slabs, of the same quantiles,
+  /// whose seams hold fewer vertices.
+  Vertex_blocks merged(std::size_t parts) const
+  {
+    if(parts >= count_)
+      return *this;
+    Vertex_blocks thick;
+    thick.count_ = parts;
+    thick.member_begin_.assign(parts + 1, member_begin_[count_]);
+    for(std::size_t b = count_; b-- > 0;)
+      thick.member_begin_[b * parts / count_] = member_begin_[b];
+    thick.block_.resize(block_.size()); // unwritten: filled below
+    for_each_range_in_parallel(block_.size(), [&](std::size_t begin, std::size_t end) {
+      for(std::size_t v = begin; v < end; ++v)
+        thick.block_[v] = static_cast<unsigned char>(std::size_t(block_[v]) * parts / count_);
+    });
+    thick.members_ = members_;
+    thick.renumbered_ = renumbered_;
+    return thick;
+  }
+
   /// Whether renumber_block_after_block() was called.
   bool renumbered() const { return renumbered_; }
 

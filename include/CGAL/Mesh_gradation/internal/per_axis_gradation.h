@@ -171,12 +171,14 @@ struct Axis_sizes
 ///    Dijkstra, one after the other, beside the others (on the cube, the
 ///    example-1 field's z-axis: 59 ms on two threads, 55 on one);
 ///  - elsewhere (the snapshot renumbered the vertices block after block), the
-///    axes are graded at the same time, each by the sequential Dijkstra: such
-///    meshes' edges reach further across the slabs (half of a random
-///    Delaunay mesh's vertices lie on seams), and the parallel rounds examine
-///    about twice the arcs (example 1 on a million-point Delaunay mesh: 5.57
-///    visits per edge against 3.00, 1.00 s against 0.90); d axes at the same
-///    time on fewer cores leave a core idle at the end.
+///    axes are graded at the same time, each by the parallel Dijkstra on two
+///    halves (the blocks merged): the edges of such meshes reach further
+///    across the slabs (half of a random Delaunay mesh's vertices lie on the
+///    seams of 16), and on 16 blocks the rounds examined about twice the arcs
+///    (5.57 visits per edge against 3.00 for example 1 on a million-point
+///    Delaunay mesh); on two, 3.10 on a Mesh_3 elephant. Grading the axes at
+///    the same time balances the heavy ones and the light ones across the
+///    threads; halving each lets one heavy axis use two.
 /// Every way gives the sequential sizes bit for bit.
 /// Returns the edge visits: one per two arcs examined, so a full sequential
 /// grading visits each edge d times (once per axis).
@@ -205,7 +207,10 @@ std::size_t grade_per_axis(const Edge_graph<D>& graph, const Vertex_blocks& bloc
             grade_axis(k);
         });
     } else {
-      for_each_index_in_parallel(D, grade_axis);
+      const Vertex_blocks halves = blocks.merged(2);
+      const Parallel_size_grading<D> grade_in_halves(graph, halves);
+      for_each_index_in_parallel(
+        D, [&](std::size_t k) { arcs[k] = grade_in_halves(rate, frozen, field.size[k], seeds); });
     }
   } else {
     (void)blocks;
