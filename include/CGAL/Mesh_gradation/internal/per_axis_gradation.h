@@ -164,21 +164,21 @@ struct Axis_sizes
 /// Grades a diagonal field in place: on each axis, the sizes by the exact
 /// Dijkstra, from `seeds` (empty: every vertex). With `Parallel`, on the
 /// `blocks` of the parallel snapshot (a sequential grading does not use them):
-///  - where the graph's own numbering follows the blocks, an axis is graded by the
-///    parallel Dijkstra (their smaller working sets: the grading alone 2.6
-///    times faster than sequential on the million-vertex cube), unless its
-///    smallest sizes lie in few blocks: such axes are graded by the sequential
-///    Dijkstra, one after the other, beside the others (on the cube, the
-///    example-1 field's z-axis: 59 ms on two threads, 55 on one);
+///  - where the graph's own numbering follows the blocks, an axis is graded
+///    by the parallel Dijkstra (their smaller working sets: the grading alone
+///    2.6 times faster than sequential on the million-vertex cube), unless
+///    its smallest sizes lie in few blocks: such axes are graded by the
+///    sequential Dijkstra, one after the other, beside the others (on the
+///    cube, the example-1 field's z-axis: 59 ms on two threads, 55 on one);
 ///  - elsewhere (the snapshot renumbered the vertices block after block), the
 ///    axes are graded at the same time, each by the parallel Dijkstra on two
 ///    halves (the blocks merged): the edges of such meshes reach further
 ///    across the slabs (half of a random Delaunay mesh's vertices lie on the
 ///    seams of 16), and on 16 blocks the rounds examined about twice the arcs
 ///    (5.57 visits per edge against 3.00 for example 1 on a million-point
-///    Delaunay mesh); on two, 3.10 on a Mesh_3 elephant. Grading the axes at
-///    the same time balances the heavy ones and the light ones across the
-///    threads; halving each lets one heavy axis use two.
+///    Delaunay mesh); on two, 3.08 to 3.60 on a Mesh_3 elephant. Grading
+///    the axes at the same time balances the heavy ones and the light ones
+///    across the threads; halving each lets one heavy axis use two.
 /// Every way gives the sequential sizes bit for bit.
 /// Returns the edge visits: one per two arcs examined, so a full sequential
 /// grading visits each edge d times (once per axis).
