@@ -6,8 +6,8 @@
 //  - a user's `vertex_index_map`, or an integral descriptor (Surface_mesh,
 //    adjacency_list with vecS, plain indices): a direct table;
 //  - a handle (triangulations, Polyhedron_3, Linear_cell_complex): elements
-//    live in a few large blocks, so the table is a short list of address runs
-//    searched with a one-entry cache (no hashing of a million pointers);
+//    live in runs of consecutive addresses, found through a hash table of
+//    memory pages (no hashing of a million pointers);
 //  - anything else: a hash map.
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_VERTEX_NUMBERING_H
@@ -102,7 +102,15 @@ private:
   std::unordered_map<std::size_t, std::uint32_t> sparse_;
 };
 
-/// Numbers keyed by the address of an element of type T.
+/// Numbers keyed by the address of an element of type T. Containers put
+/// their elements in runs of consecutive addresses (a Compact_container's
+/// blocks: about 350 runs for a million vertices; a list's separate
+/// allocations: one element per run). A hash table maps each 4 KiB page to
+/// the runs that overlap it, so that a lookup is one probe and a search among
+/// the few runs of one page. (A binary search over all the runs took 36 ns a
+/// lookup, 0.9 of the 1.1 s that a million-point Delaunay triangulation's
+/// edge scan took; the lookups come in no order, so a cache of the last run
+/// missed.) Lookups only read: several threads can search at once.
 template <class T>
 class Address_numbering
 {
@@ -111,6 +119,12 @@ class Address_numbering
     std::uintptr_t first_address;
     std::uint32_t first_number;
     std::uint32_t count;
+  };
+  struct Page // the runs [first_run, first_run + run_count) overlap the page
+  {
+    std::uintptr_t page = 0; // 0: an empty slot (no element lies in page 0)
+    std::uint32_t first_run = 0;
+    std::uint32_t run_count = 0;
   };
 
 public:
@@ -128,56 +142,80 @@ public:
     runs_.push_back(Run{a, number, 1});
   }
 
-  /// Sorts the runs by address; returns the number of an element listed
-  /// twice (overlapping runs), or no_number.
+  /// Sorts the runs by address and builds the page table; returns the number
+  /// of an element listed twice (overlapping runs), or no_number.
   std::uint32_t finish()
   {
     std::sort(runs_.begin(), runs_.end(),
               [](const Run& x, const Run& y) { return x.first_address < y.first_address; });
     for(std::size_t i = 1; i < runs_.size(); ++i)
-      if(runs_[i].first_address < runs_[i - 1].first_address + stride * runs_[i - 1].count)
+      if(runs_[i].first_address < end_of(runs_[i - 1]))
         return runs_[i].first_number;
+    std::size_t pages = 0; // distinct pages: those of consecutive runs may be shared
+    for(std::size_t i = 0; i < runs_.size(); ++i) {
+      const std::uintptr_t first = i > 0 ? (std::max)(first_page(runs_[i]), last_page(runs_[i - 1]) + 1)
+                                         : first_page(runs_[i]);
+      pages += last_page(runs_[i]) + 1 - (std::min)(first, last_page(runs_[i]) + 1);
+    }
+    std::size_t slots = 16;
+    while(slots < 2 * pages)
+      slots *= 2;
+    table_.assign(slots, Page());
+    mask_ = slots - 1;
+    for(std::size_t i = 0; i < runs_.size(); ++i)
+      for(std::uintptr_t page = first_page(runs_[i]); page <= last_page(runs_[i]); ++page) {
+        Page& slot = slot_of(page);
+        if(slot.page == 0)
+          slot = Page{page, std::uint32_t(i), 0};
+        ++slot.run_count; // the runs are sorted: those of a page are consecutive
+      }
     return no_number;
   }
 
+  /// The number of `element`, or no_number.
   std::uint32_t find(const T* element) const
   {
-    const std::uintptr_t a = reinterpret_cast<std::uintptr_t>(element);
-    if(last_ < runs_.size() && contains(runs_[last_], a))
-      return number_in(runs_[last_], a);
-    if(runs_.empty())
+    if(table_.empty())
       return no_number;
-    // The last run starting at or before a: a branchless binary search (the
-    // lookups of a cell scan come in no order, and a branchy one mispredicts
-    // at every level).
-    std::size_t first = 0, count = runs_.size();
+    const std::uintptr_t a = reinterpret_cast<std::uintptr_t>(element);
+    const Page& slot = slot_of(a / page_size);
+    if(slot.page == 0)
+      return no_number;
+    // The last run of the page starting at or before a.
+    std::size_t first = slot.first_run, count = slot.run_count;
     while(count > 1) {
       const std::size_t half = count / 2;
       first = runs_[first + half].first_address <= a ? first + half : first;
       count -= half;
     }
-    if(!contains(runs_[first], a))
+    const Run& r = runs_[first];
+    if(a < r.first_address || a >= end_of(r) || (a - r.first_address) % stride != 0)
       return no_number;
-    last_ = first;
-    return number_in(runs_[first], a);
-  }
-
-  std::size_t number_of_runs() const { return runs_.size(); }
-
-private:
-  static constexpr std::uintptr_t stride = sizeof(T);
-  static bool contains(const Run& r, std::uintptr_t a)
-  {
-    return a >= r.first_address && a < r.first_address + stride * r.count &&
-           (a - r.first_address) % stride == 0;
-  }
-  static std::uint32_t number_in(const Run& r, std::uintptr_t a)
-  {
     return r.first_number + std::uint32_t((a - r.first_address) / stride);
   }
 
+private:
+  static constexpr std::uintptr_t stride = sizeof(T);
+  static constexpr std::uintptr_t page_size = 4096;
+  static std::uintptr_t end_of(const Run& r) { return r.first_address + stride * r.count; }
+  static std::uintptr_t first_page(const Run& r) { return r.first_address / page_size; }
+  static std::uintptr_t last_page(const Run& r) { return (end_of(r) - 1) / page_size; }
+
+  // Linear probing from a multiplicative hash; the table is at most half full.
+  template <class Self>
+  static auto& slot_in(Self& self, std::uintptr_t page)
+  {
+    std::size_t i = std::size_t((std::uint64_t(page) * 0x9E3779B97F4A7C15ull) >> 20) & self.mask_;
+    while(self.table_[i].page != 0 && self.table_[i].page != page)
+      i = (i + 1) & self.mask_;
+    return self.table_[i];
+  }
+  Page& slot_of(std::uintptr_t page) { return slot_in(*this, page); }
+  const Page& slot_of(std::uintptr_t page) const { return slot_in(*this, page); }
+
   std::vector<Run> runs_;
-  mutable std::size_t last_ = 0;
+  std::vector<Page> table_;
+  std::size_t mask_ = 0;
 };
 
 template <class D, class = void>
@@ -252,6 +290,7 @@ public:
   /// True if keys come from the caller's vertex_index_map.
   static constexpr bool uses_index_map() { return use_index_map; }
 
+  /// The number of `v`, or no_number. Several threads can search at once.
   std::uint32_t find(const VertexDescriptor& v) const
   {
     if constexpr(use_index_map) {
