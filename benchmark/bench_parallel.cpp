@@ -10,8 +10,9 @@
 // seed's example 1 on the mesh's bounding box scaled to the unit cube, and
 // randomly rotated ellipsoids (both grade_metric_field, seed law).
 // The Delaunay and Mesh_3 meshes are copied into a plain edge list (points and
-// vertex pairs, in the triangulation's vertex order) so that both runs time
-// the gradation, not CGAL's traversal of a triangulation.
+// vertex pairs, in the triangulation's vertex order, whose traits list the
+// edges in parts) so that both runs time the gradation, not CGAL's traversal
+// of a triangulation; the snapshot of the triangulation itself is timed apart.
 //
 // For each case: median (min–max) of --runs calls on a fresh copy of the
 // field, serial and parallel, their ratio, edge visits per edge, modified
@@ -100,6 +101,14 @@ struct Gradation_graph_traits<Edge_list_mesh>
   {
     for(const auto& e : m.edges)
       f(std::size_t(e.first), std::size_t(e.second));
+  }
+  // The optional member: part `part` of `parts` of the list, for a parallel snapshot.
+  template <class F>
+  static void for_each_edge_in_part(const Edge_list_mesh& m, std::size_t part, std::size_t parts, F&& f)
+  {
+    const std::size_t count = m.edges.size();
+    for(std::size_t e = part * count / parts; e < (part + 1) * count / parts; ++e)
+      f(std::size_t(m.edges[e].first), std::size_t(m.edges[e].second));
   }
   static Edge_list_point_map vertex_point_map(const Edge_list_mesh& m) { return Edge_list_point_map{&m}; }
 };
@@ -287,23 +296,33 @@ void print_row(const char* field, const Side& s, const Side& p, const std::strin
   std::fflush(stdout);
 }
 
+/// Times the snapshot of `mesh` (its copy into compressed rows, which every
+/// call takes first), serial and parallel alternating, --runs each.
+template <class Mesh>
+void print_snapshot_times(const Mesh& mesh, const char* what, const Options& o)
+{
+  const auto np = MG::parameters::gradation_ratio(o.gamma0);
+  typedef std::decay_t<decltype(np)> NP;
+  std::vector<double> serial, parallel;
+  for(int r = 0; r < o.runs; ++r) {
+    auto start = Clock::now();
+    { const MG::internal::Graph_snapshot<Mesh, NP> snapshot(mesh, np, "bench_parallel"); }
+    serial.push_back(seconds_since(start));
+    start = Clock::now();
+    { const MG::internal::Graph_snapshot<Mesh, NP, true> snapshot(mesh, np, "bench_parallel"); }
+    parallel.push_back(seconds_since(start));
+  }
+  std::printf("%s: serial %s ms, parallel %s ms\n\n", what, Timing(serial).str().c_str(),
+              Timing(parallel).str().c_str());
+}
+
 template <class Mesh, class Points>
 bool bench_mesh(const Mesh& mesh, const Points& points, const Options& o)
 {
   const std::size_t n = points.size();
   const auto identity = boost::typed_identity_property_map<std::size_t>();
   const auto np = MG::parameters::gradation_ratio(o.gamma0);
-  {
-    // The snapshot is serial in both kinds of call (it goes through the
-    // graph's traits, one edge at a time): it bounds the speed-up of fast calls.
-    std::vector<double> times;
-    for(int r = 0; r < o.runs; ++r) {
-      const auto start = Clock::now();
-      const MG::internal::Graph_snapshot<Mesh, std::decay_t<decltype(np)> > snapshot(mesh, np, "bench_parallel");
-      times.push_back(seconds_since(start));
-    }
-    std::printf("snapshot, serial in both calls: %s ms\n\n", Timing(times).str().c_str());
-  }
+  print_snapshot_times(mesh, "the snapshot", o);
   std::printf("| field | serial, ms | parallel, ms | speed-up | visits/edge (serial / parallel) "
               "| modified vertices (s / p) | extra peak MiB (s / p) | check |\n"
               "|---|---|---|---|---|---|---|---|\n");
@@ -380,10 +399,13 @@ bool bench_delaunay(std::size_t number_of_points, const Options& o)
     points.emplace_back(x, y, z);
   }
   const auto start = Clock::now();
-  const Edge_list_mesh mesh = edge_list_of(CGAL::Delaunay_triangulation_3<K>(points.begin(), points.end()));
+  const CGAL::Delaunay_triangulation_3<K> dt(points.begin(), points.end());
+  const double seconds = seconds_since(start);
+  const Edge_list_mesh mesh = edge_list_of(dt);
   std::printf("### Delaunay_triangulation_3 of %zu random points: %zu edges, %zu blocks (built in %.1f s)\n\n",
               mesh.points.size(), mesh.edges.size(), MG::internal::Vertex_blocks::count_for(mesh.points.size()),
-              seconds_since(start));
+              seconds);
+  print_snapshot_times(dt, "the snapshot of the triangulation itself (the calls below take the edge list)", o);
   return bench_mesh(mesh, mesh.points, o);
 }
 
@@ -414,6 +436,7 @@ bool bench_mesh_3(const Options& o)
   std::printf("### Mesh_3 of %s, cell size %g x diagonal: %zu vertices, %zu edges, %zu blocks (meshed in %.1f s)\n\n",
               o.mesh3.c_str(), o.mesh3_size, mesh.points.size(), mesh.edges.size(),
               MG::internal::Vertex_blocks::count_for(mesh.points.size()), seconds_since(start));
+  print_snapshot_times(c3t3, "the snapshot of the complex itself (the calls below take the edge list)", o);
   return bench_mesh(mesh, mesh.points, o);
 }
 

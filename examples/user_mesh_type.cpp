@@ -62,6 +62,15 @@ struct Gradation_graph_traits<My_mesh>
       f(e[0], e[1]);
   }
 
+  // Optional: part `part` of `parts` of the edges, for the parallel calls
+  // (CGAL::Parallel_tag), which then enumerate the parts at the same time.
+  template <class EdgeFunction>
+  static void for_each_edge_in_part(const My_mesh& m, std::size_t part, std::size_t parts, EdgeFunction&& f)
+  {
+    for(std::size_t e = part * m.edges.size() / parts; e < (part + 1) * m.edges.size() / parts; ++e)
+      f(m.edges[e][0], m.edges[e][1]);
+  }
+
   static My_point_map vertex_point_map(const My_mesh& m) { return My_point_map{&m}; }
 };
 } // namespace Mesh_gradation

@@ -339,6 +339,8 @@ TEST_CASE("Mesh_complex_3_in_triangulation_3 from Mesh_3 (the complex and its tr
                          P::cell_radius_edge_ratio = 3, P::cell_size = 0.3);
   const C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, P::no_perturb(), P::no_exude());
   const Tr& tr = c3t3.triangulation();
+  static_assert(MG::internal::Has_edge_parts<MG::Gradation_graph_traits<C3t3>, C3t3>::value,
+                "a complex lists its triangulation's edges in parts");
   CHECK(tr.number_of_vertices() > 100);
   check_triangulation_3(tr, tr.number_of_vertices());
 
@@ -350,6 +352,51 @@ TEST_CASE("Mesh_complex_3_in_triangulation_3 from Mesh_3 (the complex and its tr
   MG::grade_size_field(c3t3, boost::make_assoc_property_map(h1), MG::parameters::gradation_ratio(gamma0));
   MG::grade_size_field(tr, boost::make_assoc_property_map(h2), MG::parameters::gradation_ratio(gamma0));
   CHECK(h1 == h2);
+}
+
+TEST_CASE("vertices found by address: runs of any length, pages shared by many, strays and repeats")
+{
+  // 40-byte elements, a triangulation vertex's size: runs of 1 to 300
+  // elements with gaps, so that some pages hold one run and some a dozen,
+  // inserted block after block from the last (the table sorts them).
+  struct Element
+  {
+    double x[5];
+  };
+  std::vector<Element> storage(30000);
+  std::vector<std::uint32_t> expected(storage.size(), MG::internal::no_number);
+  std::vector<std::pair<std::size_t, std::size_t> > runs; // [begin, end)
+  std::mt19937 rng(3);
+  for(std::size_t i = 1; i < storage.size();) {
+    const std::size_t length = rng() % 3 == 0 ? 1 + rng() % 3 : 1 + rng() % 300;
+    runs.emplace_back(i, (std::min)(storage.size(), i + length));
+    i += length + 1 + rng() % 2; // a gap of one or two elements
+  }
+  MG::internal::Address_numbering<Element> numbering;
+  std::uint32_t number = 0;
+  for(auto r = runs.rbegin(); r != runs.rend(); ++r)
+    for(std::size_t i = r->first; i < r->second; ++i) {
+      numbering.insert(&storage[i], number);
+      expected[i] = number++;
+    }
+  CHECK(numbering.finish() == MG::internal::no_number);
+  std::size_t wrong = 0;
+  for(std::size_t i = 0; i < storage.size(); ++i) {
+    wrong += numbering.find(&storage[i]) != expected[i];
+    // Inside an element, not at its start: not an element.
+    const char* inside = reinterpret_cast<const char*>(&storage[i]) + 8;
+    wrong += numbering.find(reinterpret_cast<const Element*>(inside)) != MG::internal::no_number;
+  }
+  const Element outside[2] = {};
+  CHECK(wrong == 0 && number > 20000 && numbering.find(&outside[1]) == MG::internal::no_number);
+  // An element listed twice (a second run inside the first): its second number.
+  MG::internal::Address_numbering<Element> twice;
+  for(std::uint32_t i = 0; i < 3; ++i)
+    twice.insert(&storage[5 + i], i);
+  twice.insert(&storage[6], 3);
+  CHECK(twice.finish() == 3);
+  MG::internal::Address_numbering<Element> empty;
+  CHECK(empty.finish() == MG::internal::no_number && empty.find(&storage[0]) == MG::internal::no_number);
 }
 
 TEST_MAIN()

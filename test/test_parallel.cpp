@@ -11,8 +11,9 @@
 //  - below one block (8192 vertices) the parallel run is the serial one;
 //  - the visit cap stops a parallel run too, deterministically;
 //  - the parts built on several threads: the blocks are the quantile slabs,
-//    the snapshot's rows are the serial ones, and the tensors read in
-//    parallel give the errors and the switch to full tensors of a serial read.
+//    the snapshot's rows are the serial ones (also from a 3D triangulation
+//    that lists its edges in parts), and the tensors read in parallel give
+//    the errors and the switch to full tensors of a serial read.
 
 #include "test_harness.h"
 #include "tensor_helpers.h"
@@ -23,6 +24,8 @@
 
 #include <CGAL/Mesh_gradation.h>
 
+#include <boost/range/irange.hpp>
+
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
@@ -30,6 +33,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -109,7 +113,51 @@ struct Shuffled_delaunay
   }
 };
 
+// Points and a list of edges, whose traits list the edges in parts.
+struct Listed_edges
+{
+  std::vector<graph_helpers::Point_3> points;
+  std::vector<std::pair<std::size_t, std::size_t> > edges;
+};
+
+struct Listed_point_map
+{
+  typedef std::size_t key_type;
+  typedef graph_helpers::Point_3 value_type;
+  typedef const value_type& reference;
+  typedef boost::readable_property_map_tag category;
+  const Listed_edges* mesh;
+  friend reference get(const Listed_point_map& m, std::size_t v) { return m.mesh->points[v]; }
+};
+
 } // namespace
+
+namespace CGAL {
+namespace Mesh_gradation {
+template <>
+struct Gradation_graph_traits<Listed_edges>
+{
+  typedef std::size_t vertex_descriptor;
+  static boost::integer_range<std::size_t> vertices(const Listed_edges& m)
+  {
+    return boost::irange(std::size_t(0), m.points.size());
+  }
+  template <class F>
+  static void for_each_edge(const Listed_edges& m, F&& f)
+  {
+    for(const auto& e : m.edges)
+      f(e.first, e.second);
+  }
+  template <class F>
+  static void for_each_edge_in_part(const Listed_edges& m, std::size_t part, std::size_t parts, F&& f)
+  {
+    for(std::size_t e = part * m.edges.size() / parts; e < (part + 1) * m.edges.size() / parts; ++e)
+      f(m.edges[e].first, m.edges[e].second);
+  }
+  static Listed_point_map vertex_point_map(const Listed_edges& m) { return Listed_point_map{&m}; }
+};
+} // namespace Mesh_gradation
+} // namespace CGAL
 
 TEST_CASE("parallel sizes equal the serial ones bit for bit on the cube")
 {
@@ -768,6 +816,134 @@ TEST_CASE("points read on several threads: the error names the first non-finite 
   };
   CHECK(first_error(std::false_type()) == 30000);
   CHECK(first_error(std::true_type()) == 30000);
+}
+
+TEST_CASE("a 3D triangulation lists its edges in parts, and its parallel snapshot is the serial one")
+{
+  typedef CGAL::Delaunay_triangulation_3<graph_helpers::K> Dt;
+  typedef MG::Gradation_graph_traits<Dt> Traits;
+  static_assert(MG::internal::Has_edge_parts<Traits, Dt>::value, "3D triangulations list their edges in parts");
+  static_assert(!MG::internal::Has_edge_parts<MG::Gradation_graph_traits<Cube_mesh>, Cube_mesh>::value,
+                "the cube's traits have no parts");
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<graph_helpers::Point_3> points;
+  for(int i = 0; i < 20000; ++i)
+    points.emplace_back(u(rng), u(rng), u(rng));
+  const Dt dt(points.begin(), points.end());
+
+  // Oracle: finite_edges(), as pairs of vertex addresses.
+  typedef std::pair<const void*, const void*> Edge;
+  const auto edge_of = [](Dt::Vertex_handle a, Dt::Vertex_handle b) {
+    const void *p = &*a, *q = &*b;
+    return std::less<const void*>()(p, q) ? Edge(p, q) : Edge(q, p);
+  };
+  std::vector<Edge> expected;
+  for(const auto& e : dt.finite_edges())
+    expected.push_back(edge_of(e.first->vertex(e.second), e.first->vertex(e.third)));
+  std::sort(expected.begin(), expected.end());
+  std::size_t whole = 0;
+  Traits::for_each_edge(dt, [&](Dt::Vertex_handle, Dt::Vertex_handle) { ++whole; });
+  CHECK(whole > expected.size()); // repeats: the parts must cut the same scan
+  // Any number of parts (2: from both ends; 3 and 8 step to their first cell)
+  // lists every edge and only edges, each cell in exactly one part.
+  for(const std::size_t parts : {1, 2, 3, 8}) {
+    std::vector<Edge> listed;
+    for(std::size_t part = 0; part < parts; ++part)
+      Traits::for_each_edge_in_part(dt, part, parts,
+                                    [&](Dt::Vertex_handle a, Dt::Vertex_handle b) { listed.push_back(edge_of(a, b)); });
+    const std::size_t reported = listed.size();
+    std::sort(listed.begin(), listed.end());
+    listed.erase(std::unique(listed.begin(), listed.end()), listed.end());
+    CHECK(reported == whole && listed == expected);
+  }
+  // In dimension 2 part 0 lists every edge, the others none.
+  std::vector<graph_helpers::Point_3> flat;
+  for(int i = 0; i < 300; ++i)
+    flat.emplace_back(u(rng), u(rng), 0.5);
+  const Dt plane(flat.begin(), flat.end());
+  std::size_t in_part[2] = {0, 0};
+  for(std::size_t part = 0; part < 2; ++part)
+    Traits::for_each_edge_in_part(plane, part, 2, [&](Dt::Vertex_handle, Dt::Vertex_handle) { ++in_part[part]; });
+  CHECK(plane.dimension() == 2 && in_part[0] == plane.number_of_finite_edges() && in_part[1] == 0);
+
+  // The parallel snapshot (edges in parts, then renumbered: the numbering
+  // follows the insertion, not the slabs) has the serial one's neighbours.
+  const auto np = MG::parameters::gradation_ratio(1.5);
+  typedef MG::internal::Graph_snapshot<Dt, decltype(np)> Serial_snapshot;
+  typedef MG::internal::Graph_snapshot<Dt, decltype(np), true> Parallel_snapshot;
+  const Serial_snapshot serial(dt, np, "test");
+  const auto neighbours = [](const auto& snapshot) {
+    std::map<const void*, std::vector<const void*> > by_vertex;
+    for(std::size_t i = 0; i < snapshot.number_of_vertices(); ++i) {
+      auto& row = by_vertex[&*snapshot.vertices[i]];
+      for(std::size_t a = snapshot.graph.row_begin[i]; a < snapshot.graph.row_begin[i + 1]; ++a)
+        row.push_back(&*snapshot.vertices[snapshot.graph.arc_target[a]]);
+      std::sort(row.begin(), row.end());
+    }
+    return by_vertex;
+  };
+  const auto expected_rows = neighbours(serial);
+  std::size_t arcs = 0;
+  for(const auto& row : expected_rows)
+    arcs += row.second.size();
+  CHECK(arcs == 2 * expected.size() && serial.number_of_vertices() == dt.number_of_vertices());
+  for(const int threads : {2, 3}) {
+    const Parallel_snapshot parallel = on_threads(threads, [&] { return Parallel_snapshot(dt, np, "test"); });
+    CHECK(!parallel.graph_number.empty() && parallel.graph.number_of_arcs() == serial.graph.number_of_arcs() &&
+          neighbours(parallel) == expected_rows);
+  }
+  // A user's type listing its edges in parts: the same rows as a serial
+  // snapshot (the parts' lists placed in order, renumbered), and a bad edge
+  // end in one part is the serial call's error, the field untouched.
+  const Shuffled_delaunay d(20000, 41);
+  Listed_edges listed{d.points, d.edges};
+  static_assert(MG::internal::Has_edge_parts<MG::Gradation_graph_traits<Listed_edges>, Listed_edges>::value, "");
+  const MG::internal::Graph_snapshot<Listed_edges, decltype(np)> listed_serial(listed, np, "test");
+  for(const int threads : {2, 3}) {
+    const MG::internal::Graph_snapshot<Listed_edges, decltype(np), true> listed_parallel =
+      on_threads(threads, [&] { return MG::internal::Graph_snapshot<Listed_edges, decltype(np), true>(listed, np, "test"); });
+    bool same = listed_parallel.graph.number_of_arcs() == listed_serial.graph.number_of_arcs();
+    for(std::uint32_t i = 0; same && i < listed_parallel.number_of_vertices(); ++i) {
+      const std::size_t old = listed_parallel.number_in_graph(i);
+      std::vector<std::size_t> row;
+      for(std::size_t a = listed_parallel.graph.row_begin[i]; a < listed_parallel.graph.row_begin[i + 1]; ++a)
+        row.push_back(listed_parallel.number_in_graph(listed_parallel.graph.arc_target[a]));
+      std::sort(row.begin(), row.end());
+      same = std::equal(row.begin(), row.end(),
+                        listed_serial.graph.arc_target.begin() + std::ptrdiff_t(listed_serial.graph.row_begin[old]),
+                        listed_serial.graph.arc_target.begin() + std::ptrdiff_t(listed_serial.graph.row_begin[old + 1]));
+    }
+    CHECK(same && !listed_parallel.graph_number.empty());
+  }
+  listed.edges[listed.edges.size() - 3].second = listed.points.size(); // in the last part
+  std::vector<double> listed_sizes = random_sizes(listed.points.size(), 43);
+  const std::vector<double> listed_input = listed_sizes;
+  std::string messages[2];
+  for(const bool parallel : {false, true}) {
+    try {
+      if(parallel)
+        on_threads(2, [&] { return MG::grade_size_field<CGAL::Parallel_tag>(listed, cube_size_map(listed_sizes), np); });
+      else
+        MG::grade_size_field(listed, cube_size_map(listed_sizes), np);
+    } catch(const MG::Invalid_input_error& e) {
+      messages[parallel] = e.what();
+    }
+  }
+  CHECK(messages[0].find("an edge has an end that is not among the graph's vertices") != std::string::npos &&
+        messages[1] == messages[0] && listed_sizes == listed_input);
+
+  // And the sizes graded through it are the serial ones bit for bit.
+  std::map<Dt::Vertex_handle, double> serial_sizes, parallel_sizes;
+  const std::vector<double> input = random_sizes(dt.number_of_vertices(), 37);
+  std::size_t k = 0;
+  for(const auto v : dt.finite_vertex_handles())
+    serial_sizes[v] = parallel_sizes[v] = input[k++];
+  const MG::Gradation_report rs = MG::grade_size_field(dt, boost::make_assoc_property_map(serial_sizes), np);
+  const MG::Gradation_report rp = on_threads(2, [&] {
+    return MG::grade_size_field<CGAL::Parallel_tag>(dt, boost::make_assoc_property_map(parallel_sizes), np);
+  });
+  CHECK(serial_sizes == parallel_sizes && rp.modified_vertices == rs.modified_vertices && rs.modified_vertices > 0);
 }
 
 TEST_MAIN()

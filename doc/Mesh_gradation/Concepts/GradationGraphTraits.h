@@ -29,17 +29,18 @@ template <> struct Gradation_graph_traits<My_mesh> {
 
 <b>Vertex numbering.</b> Vertices are numbered 0, 1, ... in the order
 `vertices(g)` lists them. Results that depend on an order (tensor gradation)
-depend on this numbering only, never on the order of `for_each_edge()`, on a
-`vertex_index_map` or on addresses. (For container-based meshes the order of
-`vertices(g)` itself follows the container: for a `Triangulation_3` it depends
-on the history of insertions and removals.) Error messages name vertices by
-this number.
+depend on this numbering only, never on the order of `for_each_edge()` or of
+its parts, on a `vertex_index_map` or on addresses. (For container-based
+meshes the order of `vertices(g)` itself follows the container: for a
+`Triangulation_3` it depends on the history of insertions and removals.)
+Error messages name vertices by this number.
 
 <b>Finding vertices.</b> To map a descriptor to its number the package uses,
 in this order: the `vertex_index_map` named parameter if given; the
 descriptor itself if it converts to `std::size_t` (indices); the address of
-the element if the descriptor is a handle (`&*v`); else a hash map
-(`boost::hash<vertex_descriptor>` must exist).
+the element if the descriptor is a handle (`&*v`: elements stored in runs
+of consecutive addresses, as CGAL's containers store them, are found in
+constant time); else a hash map (`boost::hash<vertex_descriptor>` must exist).
 
 \cgalHasModel `CGAL::Mesh_gradation::Gradation_graph_traits<Graph>` for a graph with Boost graph traits
 \cgalHasModel `CGAL::Mesh_gradation::Gradation_graph_traits<Triangulation_3>` and its derived classes
@@ -60,6 +61,17 @@ public:
   /// among `vertices(g)`.
   template <class EdgeFunction>
   static void for_each_edge(const Graph& g, EdgeFunction&& f);
+
+  /// Calls `f(u, v)` for the edges of part `part` of `parts` (`0 <= part < parts`),
+  /// so that a parallel call (`CGAL::Parallel_tag`) enumerates the edges on
+  /// several threads. This member is optional: without it a parallel call
+  /// enumerates the edges on one thread. Together the parts list every edge, as
+  /// `for_each_edge()` does (repeats and loops are allowed as there), and calls
+  /// for different parts run at the same time, so they must only read `g`. The
+  /// models for 3D triangulations and their complexes have it (the cells in
+  /// consecutive runs), as has the mesh type of \ref Mesh_gradation/user_mesh_type.cpp.
+  template <class EdgeFunction>
+  static void for_each_edge_in_part(const Graph& g, std::size_t part, std::size_t parts, EdgeFunction&& f);
 
   /// A model of `ReadablePropertyMap` from `vertex_descriptor` to the
   /// `Point_2`, `Point_3`, `Weighted_point_2` or `Weighted_point_3` of a CGAL

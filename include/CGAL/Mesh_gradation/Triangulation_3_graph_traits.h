@@ -16,6 +16,7 @@
 #include <CGAL/Triangulation_3.h>
 #include <CGAL/property_map.h>
 
+#include <cstddef>
 #include <functional>
 #include <iterator>
 #include <type_traits>
@@ -85,26 +86,13 @@ struct Triangulation_3_graph_traits_base
   template <class EdgeFunction>
   static void for_each_edge(const Triangulation& tr, EdgeFunction&& f)
   {
-    const std::less<const void*> below;
     if(tr.dimension() == 3) {
       const vertex_descriptor infinite = tr.infinite_vertex();
-      // The vertices i < j of each edge, then the other two, k < l.
-      static constexpr int edge_vertices[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2},
-                                                  {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
-      for(const auto c : tr.all_cell_handles()) {
-        bool lowest[4];
-        for(int m = 0; m < 4; ++m)
-          lowest[m] = below(&*c, &*c->neighbor(m));
-        for(const auto& e : edge_vertices) {
-          if(!lowest[e[2]] || !lowest[e[3]])
-            continue;
-          const vertex_descriptor u = c->vertex(e[0]), v = c->vertex(e[1]);
-          if(u != infinite && v != infinite)
-            f(u, v);
-        }
-      }
+      for(const auto c : tr.all_cell_handles())
+        report_edges_of_cell(c, infinite, f);
       return;
     }
+    const std::less<const void*> below;
     std::vector<vertex_descriptor> adjacent;
     for(vertex_descriptor v : tr.finite_vertex_handles()) {
       adjacent.clear();
@@ -112,6 +100,54 @@ struct Triangulation_3_graph_traits_base
       for(vertex_descriptor w : adjacent)
         if(below(&*v, &*w))
           f(v, w);
+    }
+  }
+
+  // The same scan cut into `parts` runs of consecutive cells, for a parallel
+  // snapshot. Each run is walked from the nearer end of the container, so that
+  // two parts start at the two ends at no cost (more parts first step over the
+  // cells before theirs). Lower dimensions come whole in part 0.
+  template <class EdgeFunction>
+  static void for_each_edge_in_part(const Triangulation& tr, std::size_t part, std::size_t parts,
+                                    EdgeFunction&& f)
+  {
+    if(tr.dimension() != 3) {
+      if(part == 0)
+        for_each_edge(tr, f);
+      return;
+    }
+    const vertex_descriptor infinite = tr.infinite_vertex();
+    const std::size_t count = tr.number_of_cells(); // the infinite ones too
+    const std::size_t first = part * count / parts, last = (part + 1) * count / parts;
+    const auto cells = tr.all_cell_handles();
+    if(first <= count - last) {
+      auto c = std::next(cells.begin(), std::ptrdiff_t(first));
+      for(std::size_t i = first; i < last; ++i, ++c)
+        report_edges_of_cell(*c, infinite, f);
+    } else {
+      auto c = std::prev(cells.end(), std::ptrdiff_t(count - last));
+      for(std::size_t i = last; i > first; --i)
+        report_edges_of_cell(*--c, infinite, f);
+    }
+  }
+
+  // The finite edges that cell c reports (see for_each_edge()).
+  template <class CellHandle, class EdgeFunction>
+  static void report_edges_of_cell(const CellHandle& c, const vertex_descriptor& infinite, EdgeFunction& f)
+  {
+    // The vertices i < j of each edge, then the other two, k < l.
+    static constexpr int edge_vertices[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2},
+                                                {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
+    const std::less<const void*> below;
+    bool lowest[4];
+    for(int m = 0; m < 4; ++m)
+      lowest[m] = below(&*c, &*c->neighbor(m));
+    for(const auto& e : edge_vertices) {
+      if(!lowest[e[2]] || !lowest[e[3]])
+        continue;
+      const vertex_descriptor u = c->vertex(e[0]), v = c->vertex(e[1]);
+      if(u != infinite && v != infinite)
+        f(u, v);
     }
   }
 
@@ -170,6 +206,13 @@ struct Gradation_graph_traits<Complex,
   static void for_each_edge(const Complex& c, EdgeFunction&& f)
   {
     Base::for_each_edge(c.triangulation(), f);
+  }
+
+  /// Part `part` of `parts` of those edges; parts may be enumerated at the same time.
+  template <class EdgeFunction>
+  static void for_each_edge_in_part(const Complex& c, std::size_t part, std::size_t parts, EdgeFunction&& f)
+  {
+    Base::for_each_edge_in_part(c.triangulation(), part, parts, f);
   }
 
   /// A readable property map from `vertex_descriptor` to `v->point()`.

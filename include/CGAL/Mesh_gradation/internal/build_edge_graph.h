@@ -8,8 +8,9 @@
 // Lengths are not stored (see Edge_graph.h). In a parallel call, the points
 // are read, the arcs placed in their rows and the rows sorted on several
 // threads, and work that needs only the points runs beside the enumeration of
-// the edges, which the mesh's traits do on one thread; the result is the same,
-// or the same renumbered if the caller asks for it (Graph_snapshot.h).
+// the edges, which the mesh's traits do on one thread, or on several if they
+// can enumerate them in parts; the result is the same, or the same
+// renumbered if the caller asks for it (Graph_snapshot.h).
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_BUILD_EDGE_GRAPH_H
 #define CGAL_MESH_GRADATION_INTERNAL_BUILD_EDGE_GRAPH_H
@@ -31,6 +32,7 @@
 #include <iterator>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -38,7 +40,30 @@ namespace CGAL {
 namespace Mesh_gradation {
 namespace internal {
 
-/// Moves the enumerated edges (`pairs`), the degrees (`degree[u + 1]`), the
+/// Whether `Traits` has the optional member `for_each_edge_in_part(g, part,
+/// parts, f)`, which enumerates the edges in parts that may run at once.
+template <class Traits, class Graph, class = void>
+struct Has_edge_parts : std::false_type {};
+
+template <class Traits, class Graph>
+struct Has_edge_parts<Traits, Graph,
+                      std::void_t<decltype(Traits::for_each_edge_in_part(
+                        std::declval<const Graph&>(), std::size_t(0), std::size_t(1),
+                        std::declval<void (*)(const typename Traits::vertex_descriptor&,
+                                              const typename Traits::vertex_descriptor&)>()))> >
+  : std::true_type
+{};
+
+/// Calls `f(pair)` for the pairs of the lists, the last list's last pair first.
+template <class PairLists, class F>
+void for_each_pair_last_to_first(const PairLists& lists, const F& f)
+{
+  for(auto list = lists.rbegin(); list != lists.rend(); ++list)
+    for(auto e = list->rbegin(); e != list->rend(); ++e)
+      f(*e);
+}
+
+/// Moves the enumerated edges (`pairs`, lists of them), the degrees (`degree[u + 1]`), the
 /// descriptors and the points to the numbering given as the old numbers by
 /// new number, on several threads.
 template <class Id, class Pairs, class Descriptors, class Positions>
@@ -64,18 +89,20 @@ void renumber_pairs(const Mapped_vector<Id>& old_number, Pairs& pairs, Mapped_ve
       new_position[i] = position[old];
     }
   });
-  for_each_range_in_parallel(pairs.size(), [&](std::size_t begin, std::size_t end) {
-    for(std::size_t e = begin; e < end; ++e)
-      pairs[e] = {new_number[pairs[e].first], new_number[pairs[e].second]};
-  });
+  for(auto& list : pairs)
+    for_each_range_in_parallel(list.size(), [&](std::size_t begin, std::size_t end) {
+      for(std::size_t e = begin; e < end; ++e)
+        list[e] = {new_number[list[e].first], new_number[list[e].second]};
+    });
   degree = std::move(new_degree);
   vertex_list = std::move(new_list);
   position = std::move(new_position);
 }
 
 /// Fills `graph` and `vertex_list` (the descriptors, by number). The vertices
-/// and edges are enumerated on the calling thread; with `Parallel`, the
-/// points are read, the arcs placed and the rows sorted on several, and
+/// are enumerated on the calling thread, and the edges too unless the traits
+/// enumerate them in parts; with `Parallel`, the points are read, the parts
+/// enumerated, the arcs placed and the rows sorted on several threads, and
 /// `beside_edges()` (which may read `graph.position` only) runs on another
 /// thread during the edge pass; without, after it. Then `renumber()` may
 /// return a new numbering, as the old numbers by new number (empty: the
@@ -148,13 +175,21 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   // what is touched.) On a million vertices the snapshot is bound by memory
   // traffic and first-touch page faults, not arithmetic, so every array below
   // is written once and no scratch array is kept that can be avoided.
+  // With `Parallel`, traits that enumerate their edges in parts (an optional
+  // member, see GradationGraphTraits) enumerate them on several threads, two
+  // parts per thread (the blocks are cut beside them), each part into its own
+  // list and degree counts, added up after. (The counts are 32-bit: a part's
+  // two-sided count of one vertex would need 32 GiB of its pairs to overflow.)
   auto& row = graph.row_begin;
   Mapped_vector<Id> target;
-  std::vector<std::pair<Id, Id>, Mapped_allocator<std::pair<Id, Id> > > pairs; // freed once placed
-  const auto edge_pass = [&] {
-    reserve_on_huge_pages(pairs, 8 * n);
-    assign_on_huge_pages(row, n + 1, std::size_t(0));
-    Traits::for_each_edge(g, [&](const auto& a, const auto& b) {
+  typedef std::vector<std::pair<Id, Id>, Mapped_allocator<std::pair<Id, Id> > > Pair_list;
+  constexpr bool in_parts = Parallel && Has_edge_parts<Traits, Graph>::value;
+  const std::size_t edge_parts = in_parts ? (std::min)(2 * number_of_threads(), std::size_t(8)) : 1;
+  std::vector<Pair_list> pairs(edge_parts); // by part, in order; freed once placed
+  const auto enumerate = [&](std::size_t part, auto& count) {
+    Pair_list& list = pairs[part];
+    reserve_on_huge_pages(list, 8 * n / edge_parts);
+    const auto add = [&](const auto& a, const auto& b) {
       const Id u = numbering.find(a), v = numbering.find(b);
       if(u == no_number || v == no_number)
         throw Invalid_input_error(std::string(function_name) +
@@ -162,12 +197,33 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
                                     " (or the vertex_index_map is inconsistent)",
                                   "graph");
       if(u != v) {
-        if(pairs.size() == pairs.capacity()) // 3D triangulations report edges more than once
-          reserve_on_huge_pages(pairs, 2 * pairs.size());
-        pairs.emplace_back(u, v);
-        ++row[u + 1];
-        ++row[v + 1];
+        if(list.size() == list.capacity()) // 3D triangulations report edges more than once
+          reserve_on_huge_pages(list, 2 * list.size());
+        list.emplace_back(u, v);
+        ++count[u + 1];
+        ++count[v + 1];
       }
+    };
+    if constexpr(in_parts)
+      Traits::for_each_edge_in_part(g, part, edge_parts, add);
+    else
+      Traits::for_each_edge(g, add);
+  };
+  const auto edge_pass = [&] {
+    assign_on_huge_pages(row, n + 1, std::size_t(0));
+    if(edge_parts == 1) {
+      enumerate(0, row);
+      return;
+    }
+    std::vector<Mapped_vector<Id> > count(edge_parts);
+    for_each_index_in_parallel(edge_parts, [&](std::size_t part) {
+      assign_on_huge_pages(count[part], n + 1, Id(0));
+      enumerate(part, count[part]);
+    });
+    for_each_range_in_parallel(n, [&](std::size_t begin, std::size_t end) {
+      for(std::size_t part = 0; part < edge_parts; ++part)
+        for(std::size_t i = begin; i < end; ++i)
+          row[i + 1] += count[part][i + 1];
     });
   };
   if constexpr(Parallel)
@@ -195,18 +251,18 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   if(parts > 1) {
     for_each_index_in_parallel(parts, [&](std::size_t part) {
       const Id first_row = Id(part * n / parts), last_row = Id((part + 1) * n / parts);
-      for(auto e = pairs.rbegin(); e != pairs.rend(); ++e) {
-        if(e->second >= first_row && e->second < last_row)
-          target[--row[e->second + 1]] = e->first;
-        if(e->first >= first_row && e->first < last_row)
-          target[--row[e->first + 1]] = e->second;
-      }
+      for_each_pair_last_to_first(pairs, [&](const std::pair<Id, Id>& e) {
+        if(e.second >= first_row && e.second < last_row)
+          target[--row[e.second + 1]] = e.first;
+        if(e.first >= first_row && e.first < last_row)
+          target[--row[e.first + 1]] = e.second;
+      });
     });
   } else {
-    for(auto e = pairs.rbegin(); e != pairs.rend(); ++e) {
-      target[--row[e->second + 1]] = e->first;
-      target[--row[e->first + 1]] = e->second;
-    }
+    for_each_pair_last_to_first(pairs, [&](const std::pair<Id, Id>& e) {
+      target[--row[e.second + 1]] = e.first;
+      target[--row[e.first + 1]] = e.second;
+    });
   }
   decltype(pairs)().swap(pairs);
   // Now row[u + 1] is where row u begins: shift down by one.
