@@ -21,11 +21,13 @@
 #include <CGAL/make_mesh_3.h>
 
 #include <cmath>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <random>
 #include <set>
 #include <thread>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -268,6 +270,22 @@ void mesh_sphere_with_graded_field()
   for(auto v : from_mesh.background().finite_vertex_handles())
     coarser += v->info() > steep_size(v->point());
   CHECK(coarser == 0 && from_mesh.report().modified_vertices > 0);
+
+  // The complex graded in a parallel call, whose snapshot lists its edges in
+  // parts (with Parallel_tag, from both ends of Mesh_3's concurrent
+  // containers): the same arcs, and the serial sizes bit for bit.
+  const auto np = MG::parameters::gradation_ratio(1.2);
+  const MG::internal::Graph_snapshot<C3t3, std::decay_t<decltype(np)> > serial_snapshot(c3t3, np, "test");
+  const MG::internal::Graph_snapshot<C3t3, std::decay_t<decltype(np)>, true> parallel_snapshot(c3t3, np, "test");
+  CHECK(parallel_snapshot.graph.number_of_arcs() == serial_snapshot.graph.number_of_arcs() &&
+        serial_snapshot.graph.number_of_arcs() == 2 * tr.number_of_finite_edges());
+  std::map<typename Tr::Vertex_handle, double> serial_sizes, parallel_sizes;
+  for(auto v : tr.finite_vertex_handles())
+    serial_sizes[v] = parallel_sizes[v] = steep_size(v->point().point());
+  const MG::Gradation_report rs = MG::grade_size_field(c3t3, boost::make_assoc_property_map(serial_sizes), np);
+  const MG::Gradation_report rp = MG::grade_size_field<CGAL::Parallel_if_available_tag>(
+    c3t3, boost::make_assoc_property_map(parallel_sizes), np);
+  CHECK(serial_sizes == parallel_sizes && rp.modified_vertices == rs.modified_vertices && rs.modified_vertices > 0);
 }
 
 } // namespace
