@@ -271,21 +271,27 @@ void mesh_sphere_with_graded_field()
     coarser += v->info() > steep_size(v->point());
   CHECK(coarser == 0 && from_mesh.report().modified_vertices > 0);
 
-  // The complex graded in a parallel call, whose snapshot lists its edges in
-  // parts (with Parallel_tag, from both ends of Mesh_3's concurrent
-  // containers): the same arcs, and the serial sizes bit for bit.
-  const auto np = MG::parameters::gradation_ratio(1.2);
-  const MG::internal::Graph_snapshot<C3t3, std::decay_t<decltype(np)> > serial_snapshot(c3t3, np, "test");
-  const MG::internal::Graph_snapshot<C3t3, std::decay_t<decltype(np)>, true> parallel_snapshot(c3t3, np, "test");
-  CHECK(parallel_snapshot.graph.number_of_arcs() == serial_snapshot.graph.number_of_arcs() &&
-        serial_snapshot.graph.number_of_arcs() == 2 * tr.number_of_finite_edges());
-  std::map<typename Tr::Vertex_handle, double> serial_sizes, parallel_sizes;
-  for(auto v : tr.finite_vertex_handles())
-    serial_sizes[v] = parallel_sizes[v] = steep_size(v->point().point());
-  const MG::Gradation_report rs = MG::grade_size_field(c3t3, boost::make_assoc_property_map(serial_sizes), np);
-  const MG::Gradation_report rp = MG::grade_size_field<CGAL::Parallel_if_available_tag>(
-    c3t3, boost::make_assoc_property_map(parallel_sizes), np);
-  CHECK(serial_sizes == parallel_sizes && rp.modified_vertices == rs.modified_vertices && rs.modified_vertices > 0);
+  // With Parallel_tag, a parallel snapshot walks Mesh_3's concurrent
+  // containers from both ends (the traits' edge parts): every vertex keeps
+  // the serial snapshot's neighbours. (The parallel grading of a snapshot is
+  // tested in test_parallel; grading the complex here too, for both tags, took
+  // this file's sanitizer build past 11 minutes and 10 GB.)
+  if constexpr(std::is_same<Concurrency_tag, CGAL::Parallel_tag>::value) {
+    const auto np = MG::parameters::gradation_ratio(1.2);
+    typedef std::decay_t<decltype(np)> NP;
+    const MG::internal::Graph_snapshot<C3t3, NP> serial(c3t3, np, "test");
+    const MG::internal::Graph_snapshot<C3t3, NP, true> parallel(c3t3, np, "test");
+    const auto neighbours = [](const auto& snapshot) {
+      std::map<const void*, std::set<const void*> > rows;
+      for(std::size_t i = 0; i < snapshot.number_of_vertices(); ++i)
+        for(std::size_t a = snapshot.graph.row_begin[i]; a < snapshot.graph.row_begin[i + 1]; ++a)
+          rows[&*snapshot.vertices[i]].insert(&*snapshot.vertices[snapshot.graph.arc_target[a]]);
+      return rows;
+    };
+    CHECK(serial.graph.number_of_arcs() == 2 * tr.number_of_finite_edges() &&
+          parallel.graph.number_of_arcs() == serial.graph.number_of_arcs() &&
+          neighbours(parallel) == neighbours(serial));
+  }
 }
 
 } // namespace
