@@ -398,14 +398,18 @@ bool bench_delaunay(std::size_t number_of_points, const Options& o)
     const double x = uniform(rng), y = uniform(rng), z = uniform(rng);
     points.emplace_back(x, y, z);
   }
-  const auto start = Clock::now();
-  const CGAL::Delaunay_triangulation_3<K> dt(points.begin(), points.end());
-  const double seconds = seconds_since(start);
-  const Edge_list_mesh mesh = edge_list_of(dt);
-  std::printf("### Delaunay_triangulation_3 of %zu random points: %zu edges, %zu blocks (built in %.1f s)\n\n",
-              mesh.points.size(), mesh.edges.size(), MG::internal::Vertex_blocks::count_for(mesh.points.size()),
-              seconds);
-  print_snapshot_times(dt, "the snapshot of the triangulation itself (the calls below take the edge list)", o);
+  Edge_list_mesh mesh;
+  {
+    // Freed before the calls, as the temporary triangulation was before it was timed itself.
+    const auto start = Clock::now();
+    const CGAL::Delaunay_triangulation_3<K> dt(points.begin(), points.end());
+    const double seconds = seconds_since(start);
+    mesh = edge_list_of(dt);
+    std::printf("### Delaunay_triangulation_3 of %zu random points: %zu edges, %zu blocks (built in %.1f s)\n\n",
+                mesh.points.size(), mesh.edges.size(), MG::internal::Vertex_blocks::count_for(mesh.points.size()),
+                seconds);
+    print_snapshot_times(dt, "the snapshot of the triangulation itself (the calls below take the edge list)", o);
+  }
   return bench_mesh(mesh, mesh.points, o);
 }
 
