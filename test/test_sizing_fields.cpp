@@ -274,8 +274,8 @@ void mesh_sphere_with_graded_field()
   // With Parallel_tag, a parallel snapshot walks Mesh_3's concurrent
   // containers from both ends (the traits' edge parts): every vertex keeps
   // the serial snapshot's neighbours. (The parallel grading of a snapshot is
-  // tested in test_parallel; grading the complex here too, for both tags, took
-  // this file's sanitizer build past 11 minutes and 10 GB.)
+  // tested in test_parallel; this file is already the slowest build of the
+  // sanitizer pass: 15 minutes and 10 GB on a slow day.)
   if constexpr(std::is_same<Concurrency_tag, CGAL::Parallel_tag>::value) {
     const auto np = MG::parameters::gradation_ratio(1.2);
     typedef std::decay_t<decltype(np)> NP;
