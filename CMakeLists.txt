@@ -53,6 +53,19 @@ if(MESH_GRADATION_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
 endif()
 
+# `cmake --build <dir> --target mesh_gradation_tests` builds what `ctest -LE example` runs: the
+# test executables and the command-line tool, without the examples. CI's sanitizer pass uses it:
+# there each translation unit costs minutes, and the examples, which call the headers that the
+# tests call, run in the Release pass.
+if(BUILD_TESTING)
+  get_property(test_targets GLOBAL PROPERTY MESH_GRADATION_TEST_TARGETS)
+  add_custom_target(mesh_gradation_tests)
+  add_dependencies(mesh_gradation_tests ${test_targets})
+  if(TARGET mesh_gradation)
+    add_dependencies(mesh_gradation_tests mesh_gradation)
+  endif()
+endif()
+
 # Installation and a CMake package, so that find_package(CGAL_Mesh_gradation) works.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

@@ -5,6 +5,7 @@ function(mesh_gradation_test name)
   target_compile_definitions(${name} PRIVATE MESH_GRADATION_DATA_DIR="${MESH_GRADATION_DATA_DIR}")
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/examples)
   add_test(NAME ${name} COMMAND ${name})
+  set_property(GLOBAL APPEND PROPERTY MESH_GRADATION_TEST_TARGETS ${name})
 endfunction()
 
 mesh_gradation_test(test_size_field)

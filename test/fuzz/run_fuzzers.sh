@@ -18,7 +18,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 cxx=${CXX:-clang++}
 mkdir -p "$build"
-flags="-std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -DCGAL_NDEBUG"
+flags="-std=c++17 -g1 -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -DCGAL_NDEBUG"
 includes="-I$root/include -I/usr/include/eigen3"
 status=0
 for target in fuzz_edge_law fuzz_medit_readers; do
