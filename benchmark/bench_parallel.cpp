@@ -7,8 +7,9 @@
 //  - a Delaunay_triangulation_3 of uniform random points,
 //  - a Mesh_3 mesh of a polyhedral domain (--mesh3 file.off),
 // and three fields: the isotropic min-size field (grade_size_field), the
-// seed's example 1 on the mesh's bounding box scaled to the unit cube, and
-// randomly rotated ellipsoids (both grade_metric_field, seed law).
+// seed's example 1 on the mesh's bounding box (a Mesh_3 mesh: its domain's)
+// scaled to the unit cube, and randomly rotated ellipsoids (both
+// grade_metric_field, seed law).
 // The Delaunay and Mesh_3 meshes are copied into a plain edge list (points and
 // vertex pairs, in the triangulation's vertex order, whose traits list the
 // edges in parts) so that both runs time the gradation, not CGAL's traversal
@@ -34,6 +35,7 @@
 
 #include <CGAL/Mesh_gradation.h>
 
+#include <CGAL/Bbox_3.h>
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
@@ -202,8 +204,9 @@ Options parse(int argc, char** argv)
 // ---------------------------------------------------------------------------
 // Fields, by vertex number.
 
+// The box of the points.
 template <class Point>
-std::vector<Metric> example_1_field(const std::vector<Point>& points)
+CGAL::Bbox_3 bounding_box(const std::vector<Point>& points)
 {
   double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
   for(const Point& p : points)
@@ -211,12 +214,19 @@ std::vector<Metric> example_1_field(const std::vector<Point>& points)
       lo[i] = (std::min)(lo[i], CGAL::to_double(p[i]));
       hi[i] = (std::max)(hi[i], CGAL::to_double(p[i]));
     }
+  return CGAL::Bbox_3(lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]);
+}
+
+// The seed's example 1 on `frame` scaled to the unit cube.
+template <class Point>
+std::vector<Metric> example_1_field(const std::vector<Point>& points, const CGAL::Bbox_3& frame)
+{
   std::vector<Metric> M;
   M.reserve(points.size());
   for(const Point& p : points) {
     double x[3];
     for(int i = 0; i < 3; ++i)
-      x[i] = (CGAL::to_double(p[i]) - lo[i]) / (hi[i] - lo[i]);
+      x[i] = (CGAL::to_double(p[i]) - frame.min(i)) / (frame.max(i) - frame.min(i));
     M.push_back(diagonal_metric(example_1_sizes(Cube_mesh::Point(x[0], x[1], x[2]))));
   }
   return M;
@@ -316,8 +326,9 @@ void print_snapshot_times(const Mesh& mesh, const char* what, const Options& o)
               Timing(parallel).str().c_str());
 }
 
+// `frame`: the box that example 1 is scaled from.
 template <class Mesh, class Points>
-bool bench_mesh(const Mesh& mesh, const Points& points, const Options& o)
+bool bench_mesh(const Mesh& mesh, const Points& points, const CGAL::Bbox_3& frame, const Options& o)
 {
   const std::size_t n = points.size();
   const auto identity = boost::typed_identity_property_map<std::size_t>();
@@ -344,7 +355,7 @@ bool bench_mesh(const Mesh& mesh, const Points& points, const Options& o)
       ok = ok && equal;
       print_row("min size (ellipsoids)", s, p, equal ? "equal bit for bit" : "**DIFFERENT**");
     } else {
-      const std::vector<Metric> input = f == "example1" ? example_1_field(points) : ellipsoids;
+      const std::vector<Metric> input = f == "example1" ? example_1_field(points, frame) : ellipsoids;
       std::vector<Metric> field;
       const Side s = time_runs(input, field, o.runs, o.warm_heap, [&] {
         return MG::grade_metric_field(mesh, boost::make_iterator_property_map(field.begin(), identity), np);
@@ -386,7 +397,7 @@ bool bench_cube(int n, const Options& o)
   const Cube_mesh cube(n);
   std::printf("### Cube, n = %d: %zu vertices, %zu blocks\n\n", n, cube.points.size(),
               MG::internal::Vertex_blocks::count_for(cube.points.size()));
-  return bench_mesh(cube, cube.points, o);
+  return bench_mesh(cube, cube.points, bounding_box(cube.points), o);
 }
 
 bool bench_delaunay(std::size_t number_of_points, const Options& o)
@@ -410,7 +421,7 @@ bool bench_delaunay(std::size_t number_of_points, const Options& o)
                 seconds);
     print_snapshot_times(dt, "the snapshot of the triangulation itself (the calls below take the edge list)", o);
   }
-  return bench_mesh(mesh, mesh.points, o);
+  return bench_mesh(mesh, mesh.points, bounding_box(mesh.points), o);
 }
 
 bool bench_mesh_3(const Options& o)
@@ -440,8 +451,18 @@ bool bench_mesh_3(const Options& o)
   std::printf("### Mesh_3 of %s, cell size %g x diagonal: %zu vertices, %zu edges, %zu blocks (meshed in %.1f s)\n\n",
               o.mesh3.c_str(), o.mesh3_size, mesh.points.size(), mesh.edges.size(),
               MG::internal::Vertex_blocks::count_for(mesh.points.size()), seconds_since(start));
+  // Example 1 is scaled from the domain's box, not the points': the
+  // triangulation of a parallel Mesh_3 run may keep some of the far points it
+  // inserts, which stretched the points' box and moved or emptied the slabs.
+  const CGAL::Bbox_3 points_box = bounding_box(mesh.points);
+  const std::size_t outside = std::size_t(std::count_if(mesh.points.begin(), mesh.points.end(), [&](const auto& p) {
+    return !CGAL::do_overlap(box, p.bbox());
+  }));
+  std::printf("vertices outside the domain's box: %zu; their box: [%g, %g] x [%g, %g] x [%g, %g]\n\n", outside,
+              points_box.xmin(), points_box.xmax(), points_box.ymin(), points_box.ymax(), points_box.zmin(),
+              points_box.zmax());
   print_snapshot_times(c3t3, "the snapshot of the complex itself (the calls below take the edge list)", o);
-  return bench_mesh(mesh, mesh.points, o);
+  return bench_mesh(mesh, mesh.points, box, o);
 }
 
 int main(int argc, char** argv)
