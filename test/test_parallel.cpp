@@ -601,6 +601,46 @@ TEST_CASE("the blocks are the quantile slabs, and a parallel snapshot is the ser
   CHECK(merged && members.size() == d.points.size() && std::is_sorted(members.begin(), members.end()));
 }
 
+TEST_CASE("a few far outliers do not choose the blocks' axis")
+{
+  // 30000 random points in [0, 1] x [0, 0.5] x [0, 0.5], then 10 more at
+  // y = +-50 (as the far points a parallel Mesh_3 run keeps): the box's
+  // longest side becomes y, but the slabs must still cut across x.
+  // Oracle: the quantile slabs of the sorted x coordinates.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> uniform(0, 1);
+  MG::internal::Mapped_vector<std::array<double, 3> > position;
+  for(int i = 0; i < 30000; ++i) {
+    const double x = uniform(rng), y = 0.5 * uniform(rng), z = 0.5 * uniform(rng);
+    position.push_back({x, y, z});
+  }
+  for(int i = 0; i < 10; ++i)
+    position.push_back({0.1 * i, i % 2 == 0 ? 50. : -50., 0.25});
+  const std::size_t count = MG::internal::Vertex_blocks::count_for(position.size());
+  CHECK(count == 4);
+  std::vector<double> sorted;
+  for(const auto& p : position)
+    sorted.push_back(p[0]);
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<double> bounds;
+  for(std::size_t k = 1; k < count; ++k)
+    bounds.push_back(sorted[k * sorted.size() / count]);
+  const auto blocks = on_threads(2, [&] { return MG::internal::Vertex_blocks(position); });
+  bool slabs = MG::internal::Vertex_blocks::slab_axis(position) == 0 && blocks.count() == count;
+  for(std::uint32_t v = 0; v < position.size(); ++v)
+    slabs = slabs && blocks.block(v) == std::size_t(std::upper_bound(bounds.begin(), bounds.end(), position[v][0]) -
+                                                    bounds.begin());
+  CHECK(slabs);
+  // Without a side much narrower, the box decides, the last of equal sides first: z for a cube.
+  const Cube_mesh cube(24);
+  MG::internal::Mapped_vector<std::array<double, 3> > grid;
+  for(const auto& p : cube.points)
+    grid.push_back({p[0], p[1], p[2]});
+  CHECK(MG::internal::Vertex_blocks::slab_axis(grid) == 2);
+  grid.push_back({1.01, 0.5, 0.5}); // x longer by 1 %: x
+  CHECK(MG::internal::Vertex_blocks::slab_axis(grid) == 0);
+}
+
 TEST_CASE("a renumbered parallel call names vertices and calls hooks in the graph's numbering")
 {
   // A random numbering: the parallel snapshot renumbers the vertices block

@@ -80,17 +80,8 @@ public:
     const std::size_t n = position.size();
     block_.resize(n); // unwritten: filled below
     if(count_ > 1) {
-      // The longest side (the last of equal ones), and the count - 1 quantiles along it.
-      std::array<double, Dimension> lo = position[0], hi = lo;
-      for(const auto& p : position)
-        for(std::size_t i = 0; i < Dimension; ++i) {
-          lo[i] = (std::min)(lo[i], p[i]);
-          hi[i] = (std::max)(hi[i], p[i]);
-        }
-      std::size_t axis = 0;
-      for(std::size_t i = 0; i < Dimension; ++i)
-        if(hi[i] - lo[i] >= hi[axis] - lo[axis])
-          axis = i;
+      const std::size_t axis = slab_axis(position);
+      // The count - 1 quantiles along it.
       Mapped_vector<double> x;
       x.resize(n); // unwritten: filled on several threads
       for_each_range_in_parallel(n, [&](std::size_t begin, std::size_t end) {
@@ -122,6 +113,45 @@ public:
   template <int Dimension>
   explicit Vertex_blocks(const Edge_graph<Dimension>& g) : Vertex_blocks(g.position)
   {}
+
+  /// The axis the slabs cut across: the longest side of the box of the
+  /// positions (the last of equal ones) among the axes whose spread, from the
+  /// 1st to the 99th percentile of a sample of at most 8192 positions, is
+  /// within 5 % of the widest. A few outliers stretch the box, not the
+  /// spread: a parallel Mesh_3 run keeps some of the points it put on a far
+  /// sphere (10 of the 1.3 M vertices of an elephant, 6 times farther than
+  /// the domain reaches), which made the box's longest side any of the three.
+  /// Where no side is much narrower in the sample (a cube, uniform points:
+  /// the spreads differ only by the sample's noise), the box decides alone.
+  template <std::size_t Dimension>
+  static std::size_t slab_axis(const Mapped_vector<std::array<double, Dimension> >& position)
+  {
+    const std::size_t n = position.size(), stride = (std::max)(std::size_t(1), n / 8192);
+    std::array<double, Dimension> lo = position[0], hi = lo, spread;
+    for(const auto& p : position)
+      for(std::size_t i = 0; i < Dimension; ++i) {
+        lo[i] = (std::min)(lo[i], p[i]);
+        hi[i] = (std::max)(hi[i], p[i]);
+      }
+    std::vector<double> sample;
+    for(std::size_t i = 0; i < Dimension; ++i) {
+      sample.clear();
+      for(std::size_t v = 0; v < n; v += stride)
+        sample.push_back(position[v][i]);
+      const auto low = sample.begin() + std::ptrdiff_t(sample.size() / 100),
+                 high = sample.end() - 1 - std::ptrdiff_t(sample.size() / 100);
+      std::nth_element(sample.begin(), low, sample.end());
+      const double first = *low;
+      std::nth_element(low, high, sample.end());
+      spread[i] = *high - first;
+    }
+    const double widest = *std::max_element(spread.begin(), spread.end());
+    std::size_t axis = Dimension;
+    for(std::size_t i = 0; i < Dimension; ++i)
+      if(spread[i] >= 0.95 * widest && (axis == Dimension || hi[i] - lo[i] >= hi[axis] - lo[axis]))
+        axis = i;
+    return axis;
+  }
 
   std::size_t count() const { return count_; }
   std::size_t number_of_scopes() const { return 2 * count_; }
