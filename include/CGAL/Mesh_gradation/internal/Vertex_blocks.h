@@ -46,7 +46,8 @@ inline void find_quantiles(Mapped_vector<double>& x, std::size_t count, std::siz
 }
 
 /// Blocks of vertices, and the scopes of the edges. The blocks are slabs
-/// across the longest side of the bounding box, with equal numbers of
+/// across the longest side of the bounding box (outliers aside: see
+/// slab_axis()), with equal numbers of
 /// vertices (quantiles of that coordinate): a slab only meets its two
 /// neighbours, whatever the numbering of the vertices, so edges longer than a
 /// slab are the only ones left for the rest.
