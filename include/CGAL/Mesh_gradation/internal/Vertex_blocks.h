@@ -120,8 +120,9 @@ public:
   /// 1st to the 99th percentile of a sample of at most 8192 positions, is
   /// within 5 % of the widest. A few outliers stretch the box, not the
   /// spread: a parallel Mesh_3 run keeps some of the points it put on a far
-  /// sphere (10 of the 1.3 M vertices of an elephant, 6 times farther than
-  /// the domain reaches), which made the box's longest side any of the three.
+  /// sphere (10 of the 1.3 M vertices of an elephant, at a radius of about 6
+  /// around a domain 1.4 across), which made the box's longest side any of
+  /// the three.
   /// Where no side is much narrower in the sample (a cube, uniform points:
   /// the spreads differ only by the sample's noise), the box decides alone.
   template <std::size_t Dimension>
