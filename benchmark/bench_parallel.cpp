@@ -204,19 +204,6 @@ Options parse(int argc, char** argv)
 // ---------------------------------------------------------------------------
 // Fields, by vertex number.
 
-// The box of the points.
-template <class Point>
-CGAL::Bbox_3 bounding_box(const std::vector<Point>& points)
-{
-  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-  for(const Point& p : points)
-    for(int i = 0; i < 3; ++i) {
-      lo[i] = (std::min)(lo[i], CGAL::to_double(p[i]));
-      hi[i] = (std::max)(hi[i], CGAL::to_double(p[i]));
-    }
-  return CGAL::Bbox_3(lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]);
-}
-
 // The seed's example 1 on `frame` scaled to the unit cube.
 template <class Point>
 std::vector<Metric> example_1_field(const std::vector<Point>& points, const CGAL::Bbox_3& frame)
@@ -397,7 +384,7 @@ bool bench_cube(int n, const Options& o)
   const Cube_mesh cube(n);
   std::printf("### Cube, n = %d: %zu vertices, %zu blocks\n\n", n, cube.points.size(),
               MG::internal::Vertex_blocks::count_for(cube.points.size()));
-  return bench_mesh(cube, cube.points, bounding_box(cube.points), o);
+  return bench_mesh(cube, cube.points, CGAL::bbox_3(cube.points.begin(), cube.points.end()), o);
 }
 
 bool bench_delaunay(std::size_t number_of_points, const Options& o)
@@ -421,7 +408,7 @@ bool bench_delaunay(std::size_t number_of_points, const Options& o)
                 seconds);
     print_snapshot_times(dt, "the snapshot of the triangulation itself (the calls below take the edge list)", o);
   }
-  return bench_mesh(mesh, mesh.points, bounding_box(mesh.points), o);
+  return bench_mesh(mesh, mesh.points, CGAL::bbox_3(mesh.points.begin(), mesh.points.end()), o);
 }
 
 bool bench_mesh_3(const Options& o)
@@ -454,7 +441,7 @@ bool bench_mesh_3(const Options& o)
   // Example 1 is scaled from the domain's box, not the points': the
   // triangulation of a parallel Mesh_3 run may keep some of the far points it
   // inserts, which stretched the points' box and moved or emptied the slabs.
-  const CGAL::Bbox_3 points_box = bounding_box(mesh.points);
+  const CGAL::Bbox_3 points_box = CGAL::bbox_3(mesh.points.begin(), mesh.points.end());
   const std::size_t outside = std::size_t(std::count_if(mesh.points.begin(), mesh.points.end(), [&](const auto& p) {
     return !CGAL::do_overlap(box, p.bbox());
   }));
