@@ -30,3 +30,9 @@ if(TARGET CGAL::TBB_support)
   target_include_directories(bench_parallel PRIVATE ${PROJECT_SOURCE_DIR}/examples)
   target_link_libraries(bench_parallel PRIVATE CGAL::Mesh_gradation CGAL::TBB_support mesh_gradation_project_flags)
 endif()
+
+# What a second core gives on this machine, for arithmetic and for memory (no CGAL).
+add_executable(bench_machine bench_machine.cpp)
+target_link_libraries(bench_machine PRIVATE mesh_gradation_project_flags)
+find_package(Threads REQUIRED)
+target_link_libraries(bench_machine PRIVATE Threads::Threads)
