@@ -16,6 +16,7 @@
 #include "measurement.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -77,13 +78,16 @@ int main(int argc, char** argv)
   }
   const unsigned threads = (std::max)(1u, std::thread::hardware_concurrency());
 
-  // 32-bit entries, like the snapshot's arcs: `data` is written to and read
-  // from, `index` holds random positions in it, `next` a random cycle through it.
+  // 32-bit entries, like the snapshot's arcs: `data` is read, `slot` written,
+  // `index` holds random positions in them, `next` a random cycle through them.
   const std::size_t n = mib * (std::size_t(1) << 20) / sizeof(std::uint32_t);
   std::vector<std::uint32_t> data(n), index(n), next(n);
+  // Two threads may write one slot: atomic, relaxed (a plain store on x86).
+  std::vector<std::atomic<std::uint32_t> > slot(n);
   std::mt19937_64 random(12345);
   for(std::size_t i = 0; i < n; ++i) {
     data[i] = std::uint32_t(i);
+    slot[i].store(0, std::memory_order_relaxed);
     index[i] = std::uint32_t(random() % n);
   }
   {
@@ -136,11 +140,11 @@ int main(int argc, char** argv)
          s += data[index[i]];
        return s;
      }},
-    {"scatter: data[index[i]] = i", n,
+    {"scatter: slot[index[i]] = i", n,
      [&](std::size_t begin, std::size_t end) {
        for(std::size_t i = begin; i < end; ++i)
-         data[index[i]] = std::uint32_t(i);
-       return std::uint64_t(data[begin]);
+         slot[index[i]].store(std::uint32_t(i), std::memory_order_relaxed);
+       return std::uint64_t(slot[begin].load(std::memory_order_relaxed));
      }},
     {"chase: i = next[i], a quarter of the entries", n / 4,
      [&](std::size_t begin, std::size_t end) {
