@@ -5,11 +5,12 @@
 // the same work done by one thread and then split over all of them, for a
 // loop of arithmetic and for four ways of touching memory (the passes of a
 // snapshot and of a Dijkstra are made of the last four). Prints medians of
-// --runs and the speed-ups. A VM whose arithmetic scales but whose memory
-// loops do not shares its memory with busier neighbours: its parallel speed-ups
-// of memory-bound calls say more about the host than about the code.
+// --runs and the speed-ups. On a VM whose arithmetic scales but whose memory
+// loops do not, the memory is the limit (perhaps shared with busier
+// neighbours): its parallel speed-ups of memory-bound calls then say more about
+// the host than about the code.
 //
-//   bench_machine [--runs 5] [--mib 64]
+//   bench_machine [--runs 5] [--mib 64] [--threads all]
 //
 // Plain C++17 and std::thread: no CGAL, no TBB.
 
@@ -17,6 +18,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -34,8 +36,9 @@ using measurement::Timing;
 
 namespace {
 
-// Each kernel does the part [begin, end) of its work and returns something
-// that depends on every step, so that no loop is optimized away.
+// Each kernel does the part [begin, end) of its work and returns a value that
+// its loop computes, so that the loop is not optimized away (the scatter's
+// stores to shared atomics are kept anyway).
 typedef std::function<std::uint64_t(std::size_t begin, std::size_t end)> Kernel;
 
 // The time of the whole work [0, count) cut into `threads` equal parts, one per thread.
@@ -57,51 +60,59 @@ double time_split(const Kernel& kernel, std::size_t count, unsigned threads, std
 
 } // namespace
 
+// The integer `text` if it is one in [low, high], else -1.
+long long parse_in_range(const char* text, long long low, long long high)
+{
+  char* end = nullptr;
+  errno = 0;
+  const long long value = std::strtoll(text, &end, 10);
+  return errno == 0 && end != text && *end == '\0' && value >= low && value <= high ? value : -1;
+}
+
 int main(int argc, char** argv)
 {
-  int runs = 5;
-  std::size_t mib = 64;
-  for(int i = 1; i + 1 < argc; i += 2) {
+  // Arrays of at most 16 383 MiB: their positions must fit in 32 bits.
+  long long runs = 5, mib = 64, threads = (std::max)(1u, std::thread::hardware_concurrency());
+  bool valid = argc % 2 == 1;
+  for(int i = 1; valid && i + 1 < argc; i += 2) {
     const std::string option = argv[i];
     if(option == "--runs")
-      runs = std::atoi(argv[i + 1]);
+      valid = (runs = parse_in_range(argv[i + 1], 1, 1000)) > 0;
     else if(option == "--mib")
-      mib = std::size_t(std::atoll(argv[i + 1]));
-    else {
-      std::fprintf(stderr, "usage: bench_machine [--runs 5] [--mib 64]\n");
-      return 1;
-    }
+      valid = (mib = parse_in_range(argv[i + 1], 1, 16383)) > 0;
+    else if(option == "--threads")
+      valid = (threads = parse_in_range(argv[i + 1], 1, 256)) > 0;
+    else
+      valid = false;
   }
-  if(runs < 1 || mib < 1) {
-    std::fprintf(stderr, "bench_machine: --runs and --mib must be positive\n");
+  if(!valid) {
+    std::fprintf(stderr, "usage: bench_machine [--runs 5 (1..1000)] [--mib 64 (1..16383)] "
+                         "[--threads N (1..256; default: the hardware threads)]\n");
     return 1;
   }
-  const unsigned threads = (std::max)(1u, std::thread::hardware_concurrency());
 
   // 32-bit entries, like the snapshot's arcs: `data` is read, `slot` written,
   // `index` holds random positions in them, `next` a random cycle through them.
-  const std::size_t n = mib * (std::size_t(1) << 20) / sizeof(std::uint32_t);
+  const std::size_t n = std::size_t(mib) * (std::size_t(1) << 20) / sizeof(std::uint32_t);
   std::vector<std::uint32_t> data(n), index(n), next(n);
   // Two threads may write one slot: atomic, relaxed (a plain store on x86).
   std::vector<std::atomic<std::uint32_t> > slot(n);
-  std::mt19937_64 random(12345);
+  std::mt19937_64 rng(12345);
   for(std::size_t i = 0; i < n; ++i) {
     data[i] = std::uint32_t(i);
     slot[i].store(0, std::memory_order_relaxed);
-    index[i] = std::uint32_t(random() % n);
+    index[i] = std::uint32_t(rng() % n);
   }
-  {
-    // One cycle through every entry (Sattolo's shuffle), so that a chase is
-    // one cache miss after another, each waiting for the one before.
-    std::vector<std::uint32_t> order(n);
-    for(std::size_t i = 0; i < n; ++i)
-      order[i] = std::uint32_t(i);
-    for(std::size_t i = n - 1; i > 0; --i)
-      std::swap(order[i], order[random() % i]);
-    for(std::size_t i = 0; i + 1 < n; ++i)
-      next[order[i]] = order[i + 1];
-    next[order[n - 1]] = order[0];
-  }
+  // One cycle through every entry, in a random order, so that a chase is one
+  // cache miss after another, each waiting for the one before; part
+  // [begin, end) of a chase walks the stretch of the cycle from order[begin].
+  std::vector<std::uint32_t> order(n);
+  for(std::size_t i = 0; i < n; ++i)
+    order[i] = std::uint32_t(i);
+  std::shuffle(order.begin(), order.end(), rng);
+  for(std::size_t i = 0; i + 1 < n; ++i)
+    next[order[i]] = order[i + 1];
+  next[order[n - 1]] = order[0];
 
   struct Case
   {
@@ -148,21 +159,21 @@ int main(int argc, char** argv)
      }},
     {"chase: i = next[i], a quarter of the entries", n / 4,
      [&](std::size_t begin, std::size_t end) {
-       std::uint32_t i = std::uint32_t(begin);
+       std::uint32_t i = order[begin];
        for(std::size_t step = begin; step < end; ++step)
          i = next[i];
        return std::uint64_t(i);
      }},
   };
 
-  std::printf("bench_machine: %u threads, arrays of %zu MiB, medians of %d runs\n\n", threads, mib, runs);
-  std::printf("| loop | 1 thread, ms | %u threads, ms | speed-up |\n|---|---|---|---|\n", threads);
+  std::printf("bench_machine: %lld threads, arrays of %lld MiB, medians of %lld runs\n\n", threads, mib, runs);
+  std::printf("| loop | 1 thread, ms | %lld threads, ms | speed-up |\n|---|---|---|---|\n", threads);
   std::uint64_t sink = 0;
   for(const Case& c : cases) {
     std::vector<double> one, all;
     for(int r = 0; r < runs; ++r) { // alternating, so that a change of the host's load hits both
       one.push_back(time_split(c.kernel, c.count, 1, sink));
-      all.push_back(time_split(c.kernel, c.count, threads, sink));
+      all.push_back(time_split(c.kernel, c.count, unsigned(threads), sink));
     }
     const Timing t1(one), tn(all);
     std::printf("| %s | %s | %s | **%.2f** |\n", c.name, t1.str().c_str(), tn.str().c_str(), t1.median / tn.median);
