@@ -58,8 +58,6 @@ double time_split(const Kernel& kernel, std::size_t count, unsigned threads, std
   return seconds;
 }
 
-} // namespace
-
 // The integer `text` if it is one in [low, high], else -1.
 long long parse_in_range(const char* text, long long low, long long high)
 {
@@ -69,9 +67,11 @@ long long parse_in_range(const char* text, long long low, long long high)
   return errno == 0 && end != text && *end == '\0' && value >= low && value <= high ? value : -1;
 }
 
+} // namespace
+
 int main(int argc, char** argv)
 {
-  // Arrays of at most 16 383 MiB: their positions must fit in 32 bits.
+  // Five arrays of at most 16 383 MiB each: their positions must fit in 32 bits.
   long long runs = 5, mib = 64, threads = (std::max)(1u, std::thread::hardware_concurrency());
   bool valid = argc % 2 == 1;
   for(int i = 1; valid && i + 1 < argc; i += 2) {
