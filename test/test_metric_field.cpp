@@ -371,6 +371,50 @@ TEST_CASE("arrays on huge pages: the contents of reserve() and assign(), storage
   CHECK(axes.size[0][1] == 0.5 && axes.size[1][1] == 0.25 && axes.size[2][1] == 0.125);
 }
 
+TEST_CASE("an axis graded already is found by the Dijkstra's own test (hand-computed on a path)")
+{
+  // A path along x, unit edges, gamma0 = 2: sizes growing by exactly ln 2 per
+  // edge meet the law with equality, which does not break it.
+  const std::size_t n = 10000; // more than one range of the parallel pass
+  MG::internal::Edge_graph<3> g;
+  for(std::size_t u = 0; u < n; ++u) {
+    if(u > 0)
+      g.arc_target.push_back(std::uint32_t(u - 1));
+    if(u + 1 < n)
+      g.arc_target.push_back(std::uint32_t(u + 1));
+    g.row_begin.push_back(g.arc_target.size());
+    g.position.push_back({double(u), 0., 0.});
+  }
+  const MG::internal::Uniform_growth_rate rate{std::log(2.)};
+  std::vector<double> h(n, 1.);
+  for(std::size_t u = 1; u < n; ++u)
+    h[u] = h[u - 1] + 1. * rate.log_ratio; // the test's own expression
+  const std::vector<unsigned char> none;
+  const auto breaks = [&](bool parallel, const std::vector<unsigned char>& frozen,
+                          const std::vector<unsigned char>& seeds, std::size_t& checked) {
+    return parallel ? MG::internal::some_arc_breaks_the_law<true>(g, rate, frozen, h, seeds, checked)
+                    : MG::internal::some_arc_breaks_the_law<false>(g, rate, frozen, h, seeds, checked);
+  };
+  for(const bool parallel : {false, true}) {
+    std::size_t checked = 1;
+    // Graded: every arc examined (2 per edge), none breaks the law.
+    CHECK(!breaks(parallel, none, none, checked) && checked == 2 * (n - 1));
+    // The last size one ulp above the bound: broken, and no arcs reported.
+    const double bound = h[n - 1];
+    h[n - 1] = std::nextafter(bound, 2 * bound);
+    CHECK(breaks(parallel, none, none, checked) && checked == 0);
+    // Not through a frozen vertex, nor from vertices that are not seeds.
+    std::vector<unsigned char> frozen(n, 0), seeds(n, 0);
+    frozen[n - 1] = 1;
+    CHECK(!breaks(parallel, frozen, none, checked) && checked == 2 * (n - 1));
+    seeds[0] = seeds[n - 1] = 1; // the last one's arc goes down: h[n - 2] < h[n - 1]
+    CHECK(!breaks(parallel, none, seeds, checked) && checked == 2);
+    seeds[n - 2] = 1;
+    CHECK(breaks(parallel, none, seeds, checked) && checked == 0);
+    h[n - 1] = bound;
+  }
+}
+
 TEST_CASE("diagonal fields are graded axis by axis: the scalar Dijkstra bit for bit, 3 visits per edge")
 {
   std::mt19937 rng(21);

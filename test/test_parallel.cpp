@@ -310,9 +310,10 @@ TEST_CASE("parallel tensors: the same on 1, 2 and 4 threads, and every invariant
   MG::Gradation_graph_traits<Cube_mesh>::for_each_edge(
     cube, [&](std::size_t a, std::size_t b) { cube_edges.emplace_back(a, b); });
 
-  // Which axes the parallel Dijkstra grades: x (its small slab, x = 1/2, is
-  // in every z-slab block) and y (constant), not z, whose small slab lies in
-  // one of the 9 blocks and is graded by the sequential Dijkstra beside them.
+  // Which axes the parallel Dijkstra would grade: x (its small slab, x = 1/2,
+  // is in every z-slab block) and y (constant: it is checked, not graded), not
+  // z, whose small slab lies in one of the 9 blocks and is graded by the
+  // sequential Dijkstra beside them.
   {
     const auto np = MG::parameters::gradation_ratio(1.5);
     const MG::internal::Graph_snapshot<Cube_mesh, decltype(np), true> snapshot(cube, np, "test");
@@ -339,8 +340,8 @@ TEST_CASE("parallel tensors: the same on 1, 2 and 4 threads, and every invariant
     CHECK(snapshot.blocks.smallest_sizes_in_few_blocks(edge));
   }
 
-  // Graded axis by axis, x and y by the parallel Dijkstra, z by the
-  // sequential one: the serial result, bit for bit, on any number of threads.
+  // Graded axis by axis, x by the parallel Dijkstra, z by the sequential one,
+  // y only checked: the serial result, bit for bit, on any number of threads.
   // The rounds may examine an edge more than twice per axis, the same number
   // of times on 1 and 2 threads.
   const auto exact = MG::parameters::gradation_ratio(1.5);
@@ -366,12 +367,15 @@ TEST_CASE("parallel tensors: the same on 1, 2 and 4 threads, and every invariant
   check_invariants(cube.points, cube_edges, input, two, 1.5);
 }
 
-TEST_CASE("a diagonal field on a random numbering: the axes at the same time, the serial result")
+TEST_CASE("a diagonal field on a random numbering: whole axes or halves, the serial result")
 {
   // The blocks' vertices are scattered through the numbers, so the snapshot
-  // renumbers them and the axes are graded at the same time, each by the
-  // parallel Dijkstra on two halves: the serial result, and the same visit
-  // count on any number of threads.
+  // renumbers them and the axes are graded at the same time. Example 1's
+  // y-axis is checked, not graded (the same size everywhere); its x- and
+  // z-axes, one per thread on two threads, each take the sequential Dijkstra:
+  // the serial visits. With z made uniform too, the one axis left is graded on
+  // two halves: more visits. One thread grades whole axes. Every way gives
+  // the serial result.
   const Shuffled_delaunay d(20000, 23);
   const Cube_mesh cube(40);
   const auto cube_np = MG::parameters::gradation_ratio(1.5);
@@ -380,20 +384,29 @@ TEST_CASE("a diagonal field on a random numbering: the axes at the same time, th
   const auto np = MG::parameters::vertex_point_map(graph_helpers::point_map(d.points, d.g)).gradation_ratio(1.5);
   const MG::internal::Graph_snapshot<graph_helpers::Graph, decltype(np)> snapshot(d.g, np, "test");
   CHECK(!MG::internal::Vertex_blocks(snapshot.graph).numbering_follows_blocks());
-  std::vector<Metric> input;
-  for(const auto& p : d.points)
-    input.push_back(diagonal_metric(example_1_sizes(Cube_mesh::Point(p.x(), p.y(), p.z()))));
-  Tensor_run serial{input, {}}, one{input, {}}, two{input, {}};
-  serial.report = MG::grade_metric_field(d.g, graph_helpers::vector_map(serial.M, d.g), np);
-  for(Tensor_run* run : {&one, &two})
-    run->report = on_threads(run == &one ? 1 : 2, [&] {
-      return MG::grade_metric_field<CGAL::Parallel_tag>(d.g, graph_helpers::vector_map(run->M, d.g), np);
-    });
-  CHECK(count_differences(serial.M, one.M) == 0 && count_differences(serial.M, two.M) == 0);
-  CHECK(serial.report.modified_vertices > input.size() / 10);
-  CHECK(serial.report.edge_visits == 3 * serial.report.number_of_edges &&
-        one.report.edge_visits == two.report.edge_visits && two.report.edge_visits > serial.report.edge_visits &&
-        two.report.edge_visits < 4 * serial.report.number_of_edges);
+  for(const bool only_x : {false, true}) {
+    std::vector<Metric> input;
+    for(const auto& p : d.points) {
+      Eigen::Vector3d h = example_1_sizes(Cube_mesh::Point(p.x(), p.y(), p.z()));
+      if(only_x)
+        h[2] = 0.25;
+      input.push_back(diagonal_metric(h));
+    }
+    Tensor_run serial{input, {}}, one{input, {}}, two{input, {}};
+    serial.report = MG::grade_metric_field(d.g, graph_helpers::vector_map(serial.M, d.g), np);
+    for(Tensor_run* run : {&one, &two})
+      run->report = on_threads(run == &one ? 1 : 2, [&] {
+        return MG::grade_metric_field<CGAL::Parallel_tag>(d.g, graph_helpers::vector_map(run->M, d.g), np);
+      });
+    CHECK(count_differences(serial.M, one.M) == 0 && count_differences(serial.M, two.M) == 0);
+    CHECK(serial.report.modified_vertices > input.size() / 10);
+    const std::size_t three_visits = 3 * serial.report.number_of_edges;
+    CHECK(serial.report.edge_visits == three_visits && one.report.edge_visits == three_visits);
+    if(only_x)
+      CHECK(two.report.edge_visits > three_visits && two.report.edge_visits < three_visits + serial.report.number_of_edges);
+    else
+      CHECK(two.report.edge_visits == three_visits);
+  }
 }
 
 TEST_CASE("parallel tensors on random ellipsoids and a random numbering")

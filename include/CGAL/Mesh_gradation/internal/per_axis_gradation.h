@@ -25,11 +25,14 @@
 #include <CGAL/Mesh_gradation/internal/Edge_graph.h>
 #include <CGAL/Mesh_gradation/internal/exact_size_gradation.h>
 #include <CGAL/Mesh_gradation/internal/huge_pages.h>
+#include <CGAL/Mesh_gradation/internal/parallel_for.h>
 #include <CGAL/Mesh_gradation/internal/parallel_gradation.h>
 
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -161,9 +164,51 @@ struct Axis_sizes
   }
 };
 
+/// Whether the Dijkstra from `seeds` (empty: every vertex) would lower a size
+/// of `h`: whether some arc (u, v) from a seed to a vertex not frozen breaks
+/// the law, by the Dijkstra's own test h(u) + L(u, v) rate(u, v) < h(v). If
+/// none does, the seeds, settled first, lower no size, and the Dijkstra
+/// stops there: the sizes are graded already. One pass over the arcs (on
+/// several threads with `Parallel`) that stops at the first arc found.
+/// `checked` receives the arcs examined if none is found (all the seeds'
+/// arcs, whatever the threads), else 0: the Dijkstra then counts its own.
+template <bool Parallel, int D, class GrowthRate, class Sizes>
+bool some_arc_breaks_the_law(const Edge_graph<D>& graph, const GrowthRate& rate,
+                             const std::vector<unsigned char>& frozen, const Sizes& h,
+                             const std::vector<unsigned char>& seeds, std::size_t& checked)
+{
+  const std::size_t n = graph.number_of_vertices();
+  std::atomic<bool> found(false);
+  std::atomic<std::size_t> arcs(0);
+  for_each_range<Parallel>(n, [&](std::size_t begin, std::size_t end) {
+    std::size_t mine = 0;
+    for(std::size_t u = begin; u < end && !found.load(std::memory_order_relaxed); ++u) {
+      if(!seeds.empty() && !seeds[u])
+        continue;
+      const double hu = h[u];
+      const std::size_t first = graph.row_begin[u], last = graph.row_begin[u + 1];
+      mine += last - first;
+      for(std::size_t a = first; a < last; ++a) {
+        const std::uint32_t v = graph.arc_target[a];
+        if(hu < h[v] && (frozen.empty() || !frozen[v]) && hu + graph.length(u, v) * rate(std::uint32_t(u), v) < h[v]) {
+          found.store(true, std::memory_order_relaxed);
+          break;
+        }
+      }
+    }
+    arcs += mine;
+  });
+  checked = found ? 0 : arcs.load();
+  return found;
+}
+
 /// Grades a diagonal field in place: on each axis, the sizes by the exact
-/// Dijkstra, from `seeds` (empty: every vertex). With `Parallel`, on the
-/// `blocks` of the parallel snapshot (a sequential grading does not use them):
+/// Dijkstra, from `seeds` (empty: every vertex). An axis on which no arc
+/// breaks the law is left as it is: the check is a pass over the arcs, half
+/// the Dijkstra's time on example 1's y-axis (the same size everywhere), and
+/// it stops early on the others. With `Parallel`, the other axes are graded
+/// on the `blocks` of the parallel snapshot (a sequential grading does not
+/// use them):
 ///  - where the graph's own numbering follows the blocks, an axis is graded
 ///    by the parallel Dijkstra (their smaller working sets: the grading alone
 ///    2.6 times faster than sequential on the million-vertex cube), unless
@@ -171,31 +216,40 @@ struct Axis_sizes
 ///    sequential Dijkstra, one after the other, beside the others (on the
 ///    cube, the example-1 field's z-axis: 59 ms on two threads, 55 on one);
 ///  - elsewhere (the snapshot renumbered the vertices block after block), the
-///    axes are graded at the same time, each by the parallel Dijkstra on two
-///    halves (the blocks merged): the edges of such meshes reach further
-///    across the slabs (half of a random Delaunay mesh's vertices lie on the
-///    seams of 16), and on 16 blocks the rounds examined about twice the arcs
-///    (5.57 visits per edge against 3.00 for example 1 on a million-point
-///    Delaunay mesh); on two, 3.08 to 3.60 on a Mesh_3 elephant. Grading
-///    the axes at the same time balances the heavy ones and the light ones
-///    across the threads; halving each lets one heavy axis use two.
+///    axes are graded at the same time. When they share out evenly over the
+///    threads (example 1's x and z on two), each takes the sequential Dijkstra
+///    on one thread; otherwise each takes the parallel Dijkstra on two halves
+///    (the blocks merged), so that one heavy axis can use two threads. On
+///    example 1 the first way grades 8 % faster (378 against 410 ms on a
+///    million-point Delaunay mesh, on two threads). The halves examine
+///    more arcs (3.18 visits per edge against 3.00 for example 1 on a
+///    million-point Delaunay mesh; 3.08 to 3.60 on a Mesh_3 elephant), and the
+///    16 blocks about twice as many (5.57): the edges of such meshes reach
+///    further across the slabs (half of a random Delaunay mesh's vertices lie
+///    on the seams of 16).
 /// Every way gives the sequential sizes bit for bit.
 /// Returns the edge visits: one per two arcs examined, so a full sequential
-/// grading visits each edge d times (once per axis).
+/// grading visits each edge d times (once per axis, by the check or the Dijkstra).
 template <bool Parallel, int D, class GrowthRate>
 std::size_t grade_per_axis(const Edge_graph<D>& graph, const Vertex_blocks& blocks, const GrowthRate& rate,
                            const std::vector<unsigned char>& frozen, const std::vector<unsigned char>& seeds,
                            Axis_sizes<D>& field)
 {
   std::array<std::size_t, D> arcs{};
+  std::vector<std::size_t> to_grade;
+  for(std::size_t k = 0; k < D; ++k)
+    if(some_arc_breaks_the_law<Parallel>(graph, rate, frozen, field.size[k], seeds, arcs[k]))
+      to_grade.push_back(k);
   const auto grade_axis = [&](std::size_t k) {
     arcs[k] = grade_sizes_exactly(graph, rate, frozen, field.size[k], seeds);
   };
   if constexpr(Parallel) {
-    if(blocks.numbering_follows_blocks() && !blocks.renumbered()) {
+    if(to_grade.empty()) {
+      // graded already: nothing to set up
+    } else if(blocks.numbering_follows_blocks() && !blocks.renumbered()) {
       const Parallel_size_grading<D> grade_in_parallel(graph, blocks);
       std::vector<std::size_t> spread, crossing;
-      for(std::size_t k = 0; k < D; ++k)
+      for(const std::size_t k : to_grade)
         (blocks.smallest_sizes_in_few_blocks(field.size[k]) ? crossing : spread).push_back(k);
       invoke_in_parallel(
         [&] {
@@ -206,15 +260,18 @@ std::size_t grade_per_axis(const Edge_graph<D>& graph, const Vertex_blocks& bloc
           for(const std::size_t k : crossing)
             grade_axis(k);
         });
+    } else if(to_grade.size() % number_of_threads() == 0) {
+      for_each_index_in_parallel(to_grade.size(), [&](std::size_t i) { grade_axis(to_grade[i]); });
     } else {
       const Vertex_blocks halves = blocks.merged(2);
       const Parallel_size_grading<D> grade_in_halves(graph, halves);
-      for_each_index_in_parallel(
-        D, [&](std::size_t k) { arcs[k] = grade_in_halves(rate, frozen, field.size[k], seeds); });
+      for_each_index_in_parallel(to_grade.size(), [&](std::size_t i) {
+        arcs[to_grade[i]] = grade_in_halves(rate, frozen, field.size[to_grade[i]], seeds);
+      });
     }
   } else {
     (void)blocks;
-    for(std::size_t k = 0; k < D; ++k)
+    for(const std::size_t k : to_grade)
       grade_axis(k);
   }
   std::size_t total = 0;
