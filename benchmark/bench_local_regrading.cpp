@@ -302,7 +302,8 @@ double snapshot_seconds(const Mesh& mesh)
 {
   typedef MG::parameters::Default_named_parameters NP;
   const auto start = Clock::now();
-  const MG::internal::Graph_snapshot<Mesh, NP> snapshot(mesh, MG::parameters::default_values(), "bench");
+  const MG::internal::Graph_snapshot<Mesh, NP> snapshot(mesh, MG::parameters::default_values(), "bench",
+                                                        MG::internal::Row_order::as_enumerated);
   const double t = seconds_since(start);
   if(snapshot.number_of_vertices() == 0)
     std::printf("(empty snapshot)\n");

@@ -294,19 +294,21 @@ void print_row(const char* field, const Side& s, const Side& p, const std::strin
 }
 
 /// Times the snapshot of `mesh` (its copy into compressed rows, which every
-/// call takes first), serial and parallel alternating, --runs each.
+/// call takes first, with rows as enumerated), serial and parallel
+/// alternating, --runs each.
 template <class Mesh>
 void print_snapshot_times(const Mesh& mesh, const char* what, const Options& o)
 {
   const auto np = MG::parameters::gradation_ratio(o.gamma0);
   typedef std::decay_t<decltype(np)> NP;
+  const auto as_enumerated = MG::internal::Row_order::as_enumerated;
   std::vector<double> serial, parallel;
   for(int r = 0; r < o.runs; ++r) {
     auto start = Clock::now();
-    { const MG::internal::Graph_snapshot<Mesh, NP> snapshot(mesh, np, "bench_parallel"); }
+    { const MG::internal::Graph_snapshot<Mesh, NP> snapshot(mesh, np, "bench_parallel", as_enumerated); }
     serial.push_back(seconds_since(start));
     start = Clock::now();
-    { const MG::internal::Graph_snapshot<Mesh, NP, true> snapshot(mesh, np, "bench_parallel"); }
+    { const MG::internal::Graph_snapshot<Mesh, NP, true> snapshot(mesh, np, "bench_parallel", as_enumerated); }
     parallel.push_back(seconds_since(start));
   }
   std::printf("%s: serial %s ms, parallel %s ms\n\n", what, Timing(serial).str().c_str(),

@@ -324,21 +324,20 @@ void bench_mesh(const std::string& title, const Mesh& mesh, const std::vector<do
   typedef MG::internal::Graph_snapshot<Mesh, NP> Snapshot;
   const char* name = "bench";
 
-  // Snapshot: median of the runs; the last one is kept.
+  // Snapshot: median of the runs, with its rows as grade_size_field() takes
+  // them (as enumerated). The one kept has sorted rows: the baseline's edge
+  // list below finds each arc's edge by a binary search in its row.
   std::vector<double> snapshot_times;
   double snapshot_extra = 0;
-  for(int r = 0; r + 1 < o.runs; ++r) {
+  for(int r = 0; r < o.runs; ++r) {
     Memory_phase memory;
     const auto start = Clock::now();
-    Snapshot s(mesh, MG::parameters::default_values(), name);
+    Snapshot s(mesh, MG::parameters::default_values(), name, MG::internal::Row_order::as_enumerated);
     snapshot_times.push_back(seconds_since(start));
     snapshot_extra = (std::max)(snapshot_extra, memory.extra());
   }
-  Memory_phase snapshot_memory;
-  auto start = Clock::now();
   const Snapshot snapshot(mesh, MG::parameters::default_values(), name);
-  snapshot_times.push_back(seconds_since(start));
-  snapshot_extra = (std::max)(snapshot_extra, snapshot_memory.extra());
+  auto start = Clock::now();
   const auto& graph = snapshot.graph;
   const std::size_t nv = graph.number_of_vertices(), ne = graph.number_of_edges();
   const double snapshot_mib =

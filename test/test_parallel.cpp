@@ -574,6 +574,26 @@ TEST_CASE("the blocks are the quantile slabs, and a parallel snapshot is the ser
   const Parallel_snapshot three = on_threads(3, [&] { return Parallel_snapshot(g, dnp, "test"); });
   CHECK(is_serial_renumbered(three) && three.graph_number == parallel.graph_number &&
         three.graph.arc_target == parallel.graph.arc_target);
+  // Rows as enumerated (what the calls take): the repeats and loops dropped as
+  // well, the same rows on 2 and 3 threads, and once sorted the rows above.
+  {
+    const auto as_enumerated = MG::internal::Row_order::as_enumerated;
+    Serial_snapshot serial_rows(g, dnp, "test", as_enumerated);
+    Parallel_snapshot two_rows = on_threads(2, [&] { return Parallel_snapshot(g, dnp, "test", as_enumerated); });
+    const Parallel_snapshot three_rows =
+      on_threads(3, [&] { return Parallel_snapshot(g, dnp, "test", as_enumerated); });
+    std::size_t unsorted_rows = 0;
+    for(std::size_t u = 0; u < two_rows.number_of_vertices(); ++u)
+      unsorted_rows += !std::is_sorted(two_rows.graph.arc_target.begin() + std::ptrdiff_t(two_rows.graph.row_begin[u]),
+                                       two_rows.graph.arc_target.begin() + std::ptrdiff_t(two_rows.graph.row_begin[u + 1]));
+    CHECK(unsorted_rows > two_rows.number_of_vertices() / 4 && two_rows.graph.row_begin == three_rows.graph.row_begin &&
+          two_rows.graph.arc_target == three_rows.graph.arc_target);
+    MG::internal::sort_rows<false>(serial_rows.graph);
+    MG::internal::sort_rows<true>(two_rows.graph);
+    CHECK(serial_rows.graph.row_begin == serial.graph.row_begin &&
+          serial_rows.graph.arc_target == serial.graph.arc_target &&
+          two_rows.graph.row_begin == parallel.graph.row_begin && two_rows.graph.arc_target == parallel.graph.arc_target);
+  }
   // The cube's numbering follows the blocks: the parallel snapshot keeps it, and is the serial one.
   const MG::internal::Graph_snapshot<Cube_mesh, decltype(np), true> cube_parallel =
     on_threads(2, [&] { return MG::internal::Graph_snapshot<Cube_mesh, decltype(np), true>(cube, np, "test"); });

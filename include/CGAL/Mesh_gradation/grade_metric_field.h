@@ -286,7 +286,8 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
   const bool validate = internal::validation_enabled(np);
   if(validate)
     internal::check_point_map_keys(g, np, function_name);
-  const Snapshot snapshot(g, np, function_name);
+  // Rows sorted only if the traversal runs (below): the Dijkstra of diagonal fields does not need them.
+  Snapshot snapshot(g, np, function_name, internal::Row_order::as_enumerated);
   const std::size_t n = snapshot.number_of_vertices();
   const std::size_t m = snapshot.graph.number_of_edges();
   visitor.on_started(n, m);
@@ -361,6 +362,8 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
   // The traversal names edges by arc positions, in 32 bits.
   if(!per_axis && 2 * m > std::size_t((std::numeric_limits<std::uint32_t>::max)()))
     throw Invalid_input_error(std::string(function_name) + ": more than 2^31 - 1 edges are not supported", "graph");
+  if(!per_axis)
+    internal::sort_rows<parallel>(snapshot.graph);
   const internal::Edge_table edges = per_axis ? internal::Edge_table() : internal::Edge_table(snapshot.graph);
   const auto progress = [&](std::size_t visits, std::size_t queued) { visitor.on_progress(visits, queued); };
   const auto grade = [&](const auto& rate) {

@@ -196,7 +196,8 @@ Gradation_report grade_size_field(const Graph& g, SizeMap sizes,
   const bool validate = internal::validation_enabled(np);
   if(validate)
     internal::check_point_map_keys(g, np, function_name);
-  const internal::Graph_snapshot<Graph, NamedParameters, parallel> snapshot(g, np, function_name);
+  const internal::Graph_snapshot<Graph, NamedParameters, parallel> snapshot(g, np, function_name,
+                                                                          internal::Row_order::as_enumerated);
   const std::size_t n = snapshot.number_of_vertices();
 
   if(validate)

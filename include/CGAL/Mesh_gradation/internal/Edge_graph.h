@@ -3,10 +3,12 @@
 //
 // The compact snapshot of a graph on which every gradation algorithm runs:
 // vertices numbered 0..n-1 in the graph's vertex enumeration, each one's
-// neighbours sorted by number (compressed sparse rows, both directions of each
-// edge) and the vertices' coordinates. Sorted neighbour lists give the
-// canonical edge order for free: the arcs (u, v) with u < v, in row order,
-// list the edges sorted by (smaller, larger) vertex number.
+// neighbours (compressed sparse rows, both directions of each edge) and the
+// vertices' coordinates. The rows may come in the order the edges were
+// enumerated (the Dijkstra does not need them sorted) or sorted by number
+// (sort_rows()): sorted rows give the canonical edge order for free, the arcs
+// (u, v) with u < v, in row order, list the edges sorted by (smaller, larger)
+// vertex number, which the traversal needs (Edge_table.h).
 //
 // Edge lengths are computed from the coordinates when they are needed, not
 // stored: on a million vertices, writing 8 bytes per arc and faulting their
@@ -16,7 +18,9 @@
 #define CGAL_MESH_GRADATION_INTERNAL_EDGE_GRAPH_H
 
 #include <CGAL/Mesh_gradation/internal/huge_pages.h>
+#include <CGAL/Mesh_gradation/internal/parallel_for.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -68,6 +72,17 @@ struct Ignore_vertex
 };
 
 /// Adds to `flags` (empty or one per vertex) the neighbours of every flagged vertex.
+/// Sorts each row of `g` by neighbour number, on several threads with `Parallel`.
+template <bool Parallel, int Dimension>
+void sort_rows(Edge_graph<Dimension>& g)
+{
+  for_each_range<Parallel>(g.number_of_vertices(), [&](std::size_t begin, std::size_t end) {
+    for(std::size_t u = begin; u < end; ++u)
+      std::sort(g.arc_target.begin() + std::ptrdiff_t(g.row_begin[u]),
+                g.arc_target.begin() + std::ptrdiff_t(g.row_begin[u + 1]));
+  });
+}
+
 template <int Dimension>
 void add_neighbours(const Edge_graph<Dimension>& g, std::vector<unsigned char>& flags)
 {

@@ -64,15 +64,25 @@ struct Graph_parameters
                              void> Vertex_index_map;
 };
 
+/// Whether a snapshot's rows are sorted by neighbour number (the traversal's
+/// canonical edge order needs it) or left in the order of the edges'
+/// enumeration (the Dijkstra's results do not depend on it).
+enum class Row_order
+{
+  sorted,
+  as_enumerated
+};
+
 /// The snapshot of a graph, with the descriptors of its vertices by number.
-/// With `Parallel`, its arcs are placed and its rows sorted on several
-/// threads (same result), and its vertices cut into the blocks of the
-/// parallel traversal beside the edge pass (13 ms of a 270 ms call on the
-/// million-vertex cube). Where the graph's numbering does not follow the
-/// blocks, the vertices are then numbered block after block, so that each
-/// block's data lie together (the parallel grading of rotated ellipsoids on
-/// a million-point Delaunay mesh: 24.1 -> 21.7 s); `graph_number` keeps the
-/// graph's numbers, which errors name and visitors see in order.
+/// With `Parallel`, its arcs are placed, its repeats dropped and its rows
+/// sorted (if asked) on several threads (same result), and its vertices cut
+/// into the blocks of the parallel traversal beside the edge pass (13 ms of
+/// a 270 ms call on the million-vertex cube). Where the graph's numbering
+/// does not follow the blocks, the vertices are then numbered block after
+/// block, so that each block's data lie together (the parallel grading of
+/// rotated ellipsoids on a million-point Delaunay mesh: 24.1 -> 21.7 s);
+/// `graph_number` keeps the graph's numbers, which errors name and visitors
+/// see in order.
 template <class Graph, class NamedParameters, bool Parallel = false>
 struct Graph_snapshot
 {
@@ -89,7 +99,8 @@ struct Graph_snapshot
   // renumbered the vertices block after block; empty where it did not.
   Mapped_vector<std::uint32_t> graph_number;
 
-  Graph_snapshot(const Graph& g, const NamedParameters& np, const char* function_name)
+  Graph_snapshot(const Graph& g, const NamedParameters& np, const char* function_name,
+                 Row_order order = Row_order::sorted)
   {
     const auto vpm = Parameters::vertex_point_map(g, np);
     const Geom_traits gt = CGAL::parameters::choose_parameter<Geom_traits>(
@@ -114,6 +125,8 @@ struct Graph_snapshot
       build_edge_graph<dimension, Traits, Parallel>(g, vpm, gt, numbering, function_name, vertices, graph,
                                                     cut_blocks, renumber);
     }
+    if(order == Row_order::sorted)
+      sort_rows<Parallel>(graph);
   }
 
   std::size_t number_of_vertices() const { return vertices.size(); }

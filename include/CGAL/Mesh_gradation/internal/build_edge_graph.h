@@ -3,10 +3,10 @@
 //
 // Takes the snapshot (Edge_graph) of any graph that has a model of
 // GradationGraphTraits: one pass over the vertices, one over their points,
-// one over the edges, then compressed rows sorted by neighbour number,
-// without duplicate edges or loops.
+// one over the edges, then compressed rows without duplicate edges or loops,
+// each in the order its edges were enumerated (not sorted: Edge_graph.h).
 // Lengths are not stored (see Edge_graph.h). In a parallel call, the points
-// are read, the arcs placed in their rows and the rows sorted on several
+// are read, the arcs placed in their rows and the repeats dropped on several
 // threads, and work that needs only the points runs beside the enumeration of
 // the edges, which the mesh's traits do on one thread, or on several if they
 // can enumerate them in parts; the result is the same, or the same
@@ -102,7 +102,7 @@ void renumber_pairs(const Mapped_vector<Id>& old_number, Pairs& pairs, Mapped_ve
 /// Fills `graph` and `vertex_list` (the descriptors, by number). The vertices
 /// are enumerated on the calling thread, and the edges too unless the traits
 /// enumerate them in parts; with `Parallel`, the points are read, the parts
-/// enumerated, the arcs placed and the rows sorted on several threads, and
+/// enumerated, the arcs placed and the repeats dropped on several threads, and
 /// `beside_edges()` (which may read `graph.position` only) runs on another
 /// thread during the edge pass; without, after it. Then `renumber()` may
 /// return a new numbering, as the old numbers by new number (empty: the
@@ -239,7 +239,8 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   // Compressed rows: row[u + 1] is first the end of row u, and each placed
   // arc moves it down, so that it ends as the row's beginning, row[u]. Placing
   // the edges last to first keeps them in enumeration order within each row:
-  // meshes enumerate edges nearly sorted, and sorting a sorted row is free.
+  // meshes enumerate edges nearly sorted, and sorting a sorted row (when the
+  // caller asks for sorted rows) is quick.
   for(std::size_t i = 0; i < n; ++i)
     row[i + 1] += row[i];
   target.resize(row[n]); // unwritten: the loops below write each entry once
@@ -269,49 +270,39 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   std::copy(row.begin() + 1, row.end(), row.begin());
   row[n] = target.size();
 
-  // Rows that came unsorted (more than a quarter of every 64th: a Delaunay
-  // mesh's edges, or renumbered vertices) are sorted by transposing them:
-  // writing the arcs of rows 0, 1, 2, ... into the rows of their targets
-  // leaves each row sorted (the edges are symmetric, so the rows keep their
-  // arcs and sizes), in one more pass like the placement, split the same way
-  // (the million-point Delaunay mesh, on 2 threads: 40 ms, where sorting each
-  // row took 110). Nearly sorted rows (a structured mesh's) sort for free.
-  std::size_t sampled = 0, unsorted = 0;
-  for(std::size_t u = 0; u < n; u += 64, ++sampled)
-    unsorted += !std::is_sorted(target.begin() + std::ptrdiff_t(row[u]), target.begin() + std::ptrdiff_t(row[u + 1]));
-  const bool transpose = 4 * unsorted > sampled;
-  if(transpose) {
-    Mapped_vector<Id> transposed;
-    transposed.resize(target.size()); // unwritten: each entry written once below
-    {
-      Mapped_vector<std::size_t> next(row.begin(), row.end() - 1);
-      const auto transpose_part = [&](std::size_t part) {
-        const Id first_row = Id(part * n / parts), last_row = Id((part + 1) * n / parts);
-        for(std::size_t u = 0; u < n; ++u)
-          for(std::size_t a = row[u]; a < row[u + 1]; ++a)
-            if(target[a] >= first_row && target[a] < last_row)
-              transposed[next[target[a]]++] = Id(u);
-      };
-      if(parts > 1)
-        for_each_index_in_parallel(parts, transpose_part);
-      else
-        transpose_part(0);
-    }
-    target = std::move(transposed);
-  }
-
-  // Each row sorted and deduplicated, its repeats overwritten by no_number
-  // (no vertex has it), then moved down over the repeats of the rows before
-  // it, so that row[] becomes the final offsets in place. Meshes that report
-  // each edge once have no repeat, and nothing moves.
-  for_each_range<Parallel>(n, [&](std::size_t first_row, std::size_t last_row) {
+  // Repeats (3D triangulations report an edge from each cell around it) are
+  // found by marking each neighbour with the row that saw it, overwritten by
+  // no_number (no vertex has it) and moved to the end of their row; then the
+  // rows move down over them, so that row[] becomes the final offsets in
+  // place. Meshes that report each edge once have no repeat, and nothing
+  // moves. The rows keep the order in which their arcs were placed: the
+  // Dijkstra does not need them sorted, and sorting them here (by
+  // transposing) took 35-40 ms of a million-point Delaunay mesh's 140 ms
+  // snapshot, on 2 threads (benchmark/README.md). Marks per part: each
+  // part's rows in its own pass, on its own thread with `Parallel`.
+  const auto drop_repeats = [&](std::size_t part) {
+    const std::size_t first_row = part * n / parts, last_row = (part + 1) * n / parts;
+    Mapped_vector<Id> seen_by;
+    assign_on_huge_pages(seen_by, n, Id(no_number));
     for(std::size_t u = first_row; u < last_row; ++u) {
       const auto first = target.begin() + std::ptrdiff_t(row[u]), last = target.begin() + std::ptrdiff_t(row[u + 1]);
-      if(!transpose)
-        std::sort(first, last);
-      std::fill(std::unique(first, last), last, Id(no_number));
+      bool repeated = false;
+      for(auto a = first; a != last; ++a) {
+        if(seen_by[*a] == Id(u)) {
+          *a = Id(no_number);
+          repeated = true;
+        } else {
+          seen_by[*a] = Id(u);
+        }
+      }
+      if(repeated)
+        std::fill(std::remove(first, last, Id(no_number)), last, Id(no_number));
     }
-  });
+  };
+  if(parts > 1)
+    for_each_index_in_parallel(parts, drop_repeats);
+  else
+    drop_repeats(0);
   std::size_t out = 0;
   for(std::size_t u = 0; u < n; ++u) {
     const std::size_t begin = row[u];
