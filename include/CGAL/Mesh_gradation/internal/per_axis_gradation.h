@@ -204,9 +204,9 @@ bool some_arc_breaks_the_law(const Edge_graph<D>& graph, const GrowthRate& rate,
 
 /// Grades a diagonal field in place: on each axis, the sizes by the exact
 /// Dijkstra, from `seeds` (empty: every vertex). An axis on which no arc
-/// breaks the law is left as it is: the check is a pass over the arcs, half
-/// the Dijkstra's time on example 1's y-axis (the same size everywhere), and
-/// it stops early on the others. With `Parallel`, the other axes are graded
+/// breaks the law is left as it is: the check is a pass over the arcs, 60 %
+/// of the Dijkstra's time on example 1's y-axis (the same size everywhere),
+/// and it stops early on the others. With `Parallel`, the other axes are graded
 /// on the `blocks` of the parallel snapshot (a sequential grading does not
 /// use them):
 ///  - where the graph's own numbering follows the blocks, an axis is graded
@@ -220,7 +220,7 @@ bool some_arc_breaks_the_law(const Edge_graph<D>& graph, const GrowthRate& rate,
 ///    threads (example 1's x and z on two), each takes the sequential Dijkstra
 ///    on one thread; otherwise each takes the parallel Dijkstra on two halves
 ///    (the blocks merged), so that one heavy axis can use two threads. On
-///    example 1 the first way grades 8 % faster (378 against 410 ms on a
+///    example 1 the first way grades 8 % faster (376 against 408 ms on a
 ///    million-point Delaunay mesh, on two threads). The halves examine
 ///    more arcs (3.18 visits per edge against 3.00 for example 1 on a
 ///    million-point Delaunay mesh; 3.08 to 3.60 on a Mesh_3 elephant), and the
