@@ -71,7 +71,6 @@ struct Ignore_vertex
   void operator()(std::uint32_t) const {}
 };
 
-/// Adds to `flags` (empty or one per vertex) the neighbours of every flagged vertex.
 /// Sorts each row of `g` by neighbour number, on several threads with `Parallel`.
 template <bool Parallel, int Dimension>
 void sort_rows(Edge_graph<Dimension>& g)
@@ -83,6 +82,7 @@ void sort_rows(Edge_graph<Dimension>& g)
   });
 }
 
+/// Adds to `flags` (empty or one per vertex) the neighbours of every flagged vertex.
 template <int Dimension>
 void add_neighbours(const Edge_graph<Dimension>& g, std::vector<unsigned char>& flags)
 {
