@@ -26,14 +26,15 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace CGAL {
 namespace Mesh_gradation {
 namespace internal {
 
-/// Requires fewer than 2^32 arcs and sorted rows (sort_rows()). The graph must
-/// outlive the table.
+/// Requires fewer than 2^32 arcs and rows sorted without repeats (sort_rows()
+/// on a snapshot). The graph must outlive the table.
 class Edge_table
 {
 public:
@@ -48,9 +49,10 @@ public:
   {
     const std::size_t n = vertices_, arcs = g.number_of_arcs();
     CGAL_precondition(arcs <= std::size_t(Id(-1)));
-    CGAL_precondition_code(bool sorted = true; for(std::size_t u = 0; u < n; ++u) sorted =
-                             sorted && std::is_sorted(target_ + row_[u], target_ + row_[u + 1]);)
-    CGAL_precondition(sorted);
+    CGAL_precondition_code(bool increasing = true; for(std::size_t u = 0; u < n; ++u) increasing =
+                             increasing && std::adjacent_find(target_ + row_[u], target_ + row_[u + 1],
+                                                              std::greater_equal<Id>()) == target_ + row_[u + 1];)
+    CGAL_precondition(increasing);
     row_of_block_.resize((arcs + block - 1) / block + 1, Id(n == 0 ? 0 : n - 1));
     for(std::size_t u = 0; u < n; ++u)
       for(std::size_t b = (row_[u] + block - 1) / block; b * block < row_[u + 1]; ++b)

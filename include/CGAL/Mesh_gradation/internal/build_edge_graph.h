@@ -10,7 +10,9 @@
 // threads, and work that needs only the points runs beside the enumeration of
 // the edges, which the mesh's traits do on one thread, or on several if they
 // can enumerate them in parts; the result is the same, or the same
-// renumbered if the caller asks for it (Graph_snapshot.h).
+// renumbered if the caller asks for it (Graph_snapshot.h), up to the order
+// within each row where the edges come in parts (their order then depends on
+// the number of parts): the same once the rows are sorted.
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_BUILD_EDGE_GRAPH_H
 #define CGAL_MESH_GRADATION_INTERNAL_BUILD_EDGE_GRAPH_H
@@ -245,8 +247,8 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
     row[i + 1] += row[i];
   target.resize(row[n]); // unwritten: the loops below write each entry once
   // With `Parallel`, each thread reads all the pairs, last to first, and
-  // places only the arcs of its own rows: the rows are those of one pass,
-  // whatever the threads, and the random writes (100 ms of a million-point
+  // places only the arcs of its own rows: the rows are those of one pass over
+  // the lists, whatever the threads, and the random writes (100 ms of a million-point
   // Delaunay mesh's snapshot) are shared.
   const std::size_t parts = Parallel ? (std::min)(number_of_threads(), std::size_t(8)) : 1;
   if(parts > 1) {

@@ -70,6 +70,12 @@ struct Vertex_growth_rate
   }
 };
 
+/// The size that a vertex of size `hu` offers its neighbour at `length`, at
+/// `rate`: the Dijkstra lowers the neighbour to it if it is smaller. One
+/// function, so that the check of graded axes (per_axis_gradation.h) tests
+/// the same bits.
+inline double offered_size(double hu, double length, double rate) { return hu + length * rate; }
+
 /// Index of the highest set bit of x != 0, counted from 1 (1..64).
 inline int highest_bit(std::uint64_t x)
 {
@@ -287,7 +293,7 @@ std::size_t grade_sizes_from(const Edge_graph<Dimension>& graph, const GrowthRat
       // vertices, end there without a square root.
       if(!in_scope(u, v) || !(hu < h[v]) || (has_frozen && frozen[v]))
         continue;
-      const double candidate = hu + graph.length(u, v) * rate(u, v);
+      const double candidate = offered_size(hu, graph.length(u, v), rate(u, v));
       if(candidate < h[v]) {
         h[v] = candidate;
         on_lowered(v);

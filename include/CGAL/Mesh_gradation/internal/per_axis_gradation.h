@@ -166,12 +166,14 @@ struct Axis_sizes
 
 /// Whether the Dijkstra from `seeds` (empty: every vertex) would lower a size
 /// of `h`: whether some arc (u, v) from a seed to a vertex not frozen breaks
-/// the law, by the Dijkstra's own test h(u) + L(u, v) rate(u, v) < h(v). If
+/// the law, by the Dijkstra's own test (offered_size() < h(v)). If
 /// none does, the seeds, settled first, lower no size, and the Dijkstra
 /// stops there: the sizes are graded already. One pass over the arcs (on
 /// several threads with `Parallel`) that stops at the first arc found.
 /// `checked` receives the arcs examined if none is found (all the seeds'
-/// arcs, whatever the threads), else 0: the Dijkstra then counts its own.
+/// arcs, whatever the threads), else 0, so that visits stay deterministic:
+/// the Dijkstra then counts its own, and the arcs checked before the first
+/// one found are not counted.
 template <bool Parallel, int D, class GrowthRate, class Sizes>
 bool some_arc_breaks_the_law(const Edge_graph<D>& graph, const GrowthRate& rate,
                              const std::vector<unsigned char>& frozen, const Sizes& h,
@@ -190,7 +192,8 @@ bool some_arc_breaks_the_law(const Edge_graph<D>& graph, const GrowthRate& rate,
       mine += last - first;
       for(std::size_t a = first; a < last; ++a) {
         const std::uint32_t v = graph.arc_target[a];
-        if(hu < h[v] && (frozen.empty() || !frozen[v]) && hu + graph.length(u, v) * rate(std::uint32_t(u), v) < h[v]) {
+        if(hu < h[v] && (frozen.empty() || !frozen[v]) &&
+           offered_size(hu, graph.length(u, v), rate(std::uint32_t(u), v)) < h[v]) {
           found.store(true, std::memory_order_relaxed);
           break;
         }
@@ -218,7 +221,9 @@ bool some_arc_breaks_the_law(const Edge_graph<D>& graph, const GrowthRate& rate,
 ///  - elsewhere (the snapshot renumbered the vertices block after block), the
 ///    axes are graded at the same time. When they share out evenly over the
 ///    threads (example 1's x and z on two), each takes the sequential Dijkstra
-///    on one thread; otherwise each takes the parallel Dijkstra on two halves
+///    on one thread (this assumes the axes left cost about the same: an axis
+///    that breaks the law at a few vertices only would leave its thread idle
+///    beside a heavy one); otherwise each takes the parallel Dijkstra on two halves
 ///    (the blocks merged), so that one heavy axis can use two threads. On
 ///    example 1 the first way grades 8 % faster (376 against 408 ms on a
 ///    million-point Delaunay mesh, on two threads). The halves examine
