@@ -337,7 +337,6 @@ void bench_mesh(const std::string& title, const Mesh& mesh, const std::vector<do
     snapshot_extra = (std::max)(snapshot_extra, memory.extra());
   }
   const Snapshot snapshot(mesh, MG::parameters::default_values(), name);
-  auto start = Clock::now();
   const auto& graph = snapshot.graph;
   const std::size_t nv = graph.number_of_vertices(), ne = graph.number_of_edges();
   const double snapshot_mib =
@@ -353,7 +352,7 @@ void bench_mesh(const std::string& title, const Mesh& mesh, const std::vector<do
   }
 
   Memory_phase baseline_setup_memory;
-  start = Clock::now();
+  const auto start = Clock::now();
   const Fifo_edge_list<std::decay_t<decltype(graph)> > baseline(graph);
   const double baseline_setup = seconds_since(start);
   const double baseline_setup_extra = baseline_setup_memory.extra();

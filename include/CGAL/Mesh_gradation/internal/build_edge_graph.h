@@ -248,8 +248,8 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   target.resize(row[n]); // unwritten: the loops below write each entry once
   // With `Parallel`, each thread reads all the pairs, last to first, and
   // places only the arcs of its own rows: the rows are those of one pass over
-  // the lists, whatever the threads, and the random writes (100 ms of a million-point
-  // Delaunay mesh's snapshot) are shared.
+  // the lists, whatever the threads, and the random writes (100 ms of a
+  // million-point Delaunay mesh's snapshot) are shared.
   const std::size_t parts = Parallel ? (std::min)(number_of_threads(), std::size_t(8)) : 1;
   if(parts > 1) {
     for_each_index_in_parallel(parts, [&](std::size_t part) {

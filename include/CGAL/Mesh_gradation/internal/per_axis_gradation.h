@@ -209,9 +209,9 @@ bool some_arc_breaks_the_law(const Edge_graph<D>& graph, const GrowthRate& rate,
 /// Dijkstra, from `seeds` (empty: every vertex). An axis on which no arc
 /// breaks the law is left as it is: the check is a pass over the arcs, 60 %
 /// of the Dijkstra's time on example 1's y-axis (the same size everywhere),
-/// and it stops early on the others. With `Parallel`, the other axes are graded
-/// on the `blocks` of the parallel snapshot (a sequential grading does not
-/// use them):
+/// and it stops early on the others. With `Parallel`, the other axes are
+/// graded on the `blocks` of the parallel snapshot (a sequential grading does
+/// not use them):
 ///  - where the graph's own numbering follows the blocks, an axis is graded
 ///    by the parallel Dijkstra (their smaller working sets: the grading alone
 ///    2.6 times faster than sequential on the million-vertex cube), unless
@@ -223,11 +223,11 @@ bool some_arc_breaks_the_law(const Edge_graph<D>& graph, const GrowthRate& rate,
 ///    threads (example 1's x and z on two), each takes the sequential Dijkstra
 ///    on one thread (this assumes the axes left cost about the same: an axis
 ///    that breaks the law at a few vertices only would leave its thread idle
-///    beside a heavy one); otherwise each takes the parallel Dijkstra on two halves
-///    (the blocks merged), so that one heavy axis can use two threads. On
-///    example 1 the first way grades 8 % faster (376 against 408 ms on a
-///    million-point Delaunay mesh, on two threads). The halves examine
-///    more arcs (3.18 visits per edge against 3.00 for example 1 on a
+///    beside a heavy one); otherwise each takes the parallel Dijkstra on two
+///    halves (the blocks merged), so that one heavy axis can use two threads.
+///    On example 1 the first way grades 8 % faster (376 against 408 ms on a
+///    million-point Delaunay mesh, on two threads). The halves examine more
+///    arcs (3.18 visits per edge against 3.00 for example 1 on a
 ///    million-point Delaunay mesh; 3.08 to 3.60 on a Mesh_3 elephant), and the
 ///    16 blocks about twice as many (5.57): the edges of such meshes reach
 ///    further across the slabs (half of a random Delaunay mesh's vertices lie
