@@ -273,49 +273,59 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   row[n] = target.size();
 
   // Repeats (3D triangulations report an edge from each cell around it) are
-  // found by marking each neighbour with the row that saw it, overwritten by
-  // no_number (no vertex has it) and moved to the end of their row; then the
-  // rows move down over them, so that row[] becomes the final offsets in
-  // place. Meshes that report each edge once have no repeat, and nothing
-  // moves. The rows keep the order in which their arcs were placed: the
-  // Dijkstra does not need them sorted, and sorting them here (by
-  // transposing) took 35-40 ms of a million-point Delaunay mesh's 140 ms
-  // snapshot, on 2 threads (benchmark/README.md). Marks per part: each
-  // part's rows in its own pass, on its own thread with `Parallel`.
+  // dropped by marking each neighbour with the row that saw it: each row
+  // keeps the first arc to each neighbour, in the order placed, and is
+  // written down over the arcs dropped before it, in the same pass (a
+  // std::remove per row and a second pass over the rows took a sixth of the
+  // 1.1-1.2 s serial snapshot of a 1.3M-vertex Mesh_3 complex;
+  // benchmark/README.md). The rows keep the order in which their arcs were
+  // placed: the Dijkstra does not need them sorted, and sorting them here
+  // (by transposing) took 35-40 ms of a million-point Delaunay mesh's 140 ms
+  // snapshot, on 2 threads. Marks per part: each part's rows in their own
+  // pass, on its own thread with `Parallel`, written down within the part;
+  // then each part moves down to the end of the one before. Meshes that
+  // report each edge once have no repeat, and nothing moves.
+  std::vector<std::size_t> part_begin(parts + 1), part_end(parts);
+  for(std::size_t part = 0; part <= parts; ++part)
+    part_begin[part] = row[part * n / parts];
   const auto drop_repeats = [&](std::size_t part) {
     const std::size_t first_row = part * n / parts, last_row = (part + 1) * n / parts;
     Mapped_vector<Id> seen_by;
     assign_on_huge_pages(seen_by, n, Id(no_number));
+    std::size_t out = part_begin[part], begin = part_begin[part];
     for(std::size_t u = first_row; u < last_row; ++u) {
-      const auto first = target.begin() + std::ptrdiff_t(row[u]), last = target.begin() + std::ptrdiff_t(row[u + 1]);
-      bool repeated = false;
-      for(auto a = first; a != last; ++a) {
-        if(seen_by[*a] == Id(u)) {
-          *a = Id(no_number);
-          repeated = true;
-        } else {
-          seen_by[*a] = Id(u);
+      // row[u + 1] is read before it is overwritten; the part's bounds come from part_begin.
+      const std::size_t end = u + 1 == last_row ? part_begin[part + 1] : row[u + 1];
+      if(u != first_row)
+        row[u] = out;
+      for(std::size_t a = begin; a < end; ++a) {
+        const Id v = target[a];
+        if(seen_by[v] != Id(u)) {
+          seen_by[v] = Id(u);
+          target[out++] = v;
         }
       }
-      if(repeated)
-        std::fill(std::remove(first, last, Id(no_number)), last, Id(no_number));
+      begin = end;
     }
+    part_end[part] = out;
   };
   if(parts > 1)
     for_each_index_in_parallel(parts, drop_repeats);
   else
     drop_repeats(0);
-  std::size_t out = 0;
-  for(std::size_t u = 0; u < n; ++u) {
-    const std::size_t begin = row[u];
-    std::size_t end = row[u + 1];
-    while(end > begin && target[end - 1] == no_number)
-      --end;
-    if(begin != out)
-      std::copy(target.begin() + std::ptrdiff_t(begin), target.begin() + std::ptrdiff_t(end),
+  std::size_t out = part_end[0];
+  for(std::size_t part = 1; part < parts; ++part) {
+    const std::size_t first_row = part * n / parts, last_row = (part + 1) * n / parts;
+    const std::size_t shift = part_begin[part] - out;
+    if(shift != 0) {
+      std::copy(target.begin() + std::ptrdiff_t(part_begin[part]), target.begin() + std::ptrdiff_t(part_end[part]),
                 target.begin() + std::ptrdiff_t(out));
-    row[u] = out;
-    out += end - begin;
+      for_each_range<Parallel>(last_row - first_row, [&](std::size_t begin, std::size_t end) {
+        for(std::size_t u = first_row + begin; u < first_row + end; ++u)
+          row[u] -= shift;
+      });
+    }
+    out += part_end[part] - part_begin[part];
   }
   row[n] = out;
   target.resize(out);
