@@ -36,6 +36,11 @@
 #include <string>
 #include <vector>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
+
 namespace MG = CGAL::Mesh_gradation;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef K::Point_2 Point_2;
@@ -359,6 +364,30 @@ TEST_CASE("arrays on huge pages: the contents of reserve() and assign(), storage
   unfilled.resize(10);
   unfilled.shrink_to_fit(); // to the heap
   CHECK(wrong == 0 && unfilled.size() == 10 && unfilled[9] == 27);
+  // populate_pages() faults in a mapped array's pages at once (where the
+  // kernel does: Linux 5.14 and later) and keeps what they hold; resize()
+  // had faulted none of them in.
+#if defined(__linux__) && !defined(CGAL_MESH_GRADATION_NO_HUGE_PAGES)
+  {
+    const std::size_t bytes = std::size_t(6) << 20, page = std::size_t(sysconf(_SC_PAGESIZE));
+    const auto resident_pages = [page](const void* p, std::size_t length) {
+      std::vector<unsigned char> in_core((length + page - 1) / page);
+      CHECK(mincore(const_cast<void*>(p), length, in_core.data()) == 0);
+      return std::size_t(std::count_if(in_core.begin(), in_core.end(), [](unsigned char c) { return (c & 1) != 0; }));
+    };
+    MG::internal::Mapped_vector<std::uint32_t> arcs;
+    arcs.resize(bytes / 4);
+    CHECK(resident_pages(arcs.data(), bytes) == 0);
+    arcs[0] = 42;
+    arcs.back() = 43;
+    const std::size_t touched = resident_pages(arcs.data(), bytes);
+    CHECK(touched >= 2 && touched < bytes / page);
+    if(MG::internal::populate_pages(arcs.data(), bytes))
+      CHECK(resident_pages(arcs.data(), bytes) == bytes / page);
+    CHECK(arcs[0] == 42 && arcs.back() == 43);
+    CHECK(!MG::internal::populate_pages(arcs.data(), 4096)); // under 2 MiB: nothing asked
+  }
+#endif
 
   // Axis_sizes::set() takes only diagonal tensors with finite positive entries.
   const MG::Eigen_metric_kernel<double, 3> kernel;

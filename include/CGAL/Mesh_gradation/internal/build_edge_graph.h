@@ -249,9 +249,12 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   // With `Parallel`, each thread reads all the pairs, last to first, and
   // places only the arcs of its own rows: the rows are those of one pass over
   // the lists, whatever the threads, and the random writes (100 ms of a
-  // million-point Delaunay mesh's snapshot) are shared.
+  // million-point Delaunay mesh's snapshot) are shared. The arcs' pages are
+  // faulted in first, here, so that the threads do not fault them at once
+  // (huge_pages.h: 50 against 16 ms on a million-vertex cube, on a VM).
   const std::size_t parts = Parallel ? (std::min)(number_of_threads(), std::size_t(8)) : 1;
   if(parts > 1) {
+    populate_pages(target.data(), target.size() * sizeof(Id));
     for_each_index_in_parallel(parts, [&](std::size_t part) {
       const Id first_row = Id(part * n / parts), last_row = Id((part + 1) * n / parts);
       for_each_pair_last_to_first(pairs, [&](const std::pair<Id, Id>& e) {

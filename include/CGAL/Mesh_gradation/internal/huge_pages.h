@@ -23,6 +23,12 @@
 // the loop that fills an array is its first touch, not a zero-fill before it.
 // On a million-vertex cube, a parallel call went from about 8000 faults to
 // 1200 (benchmark/README.md).
+//
+// An array that several threads fill in scattered order (the snapshot's arcs)
+// is populated first, on one thread. On a 2-vCPU VM whose balloon hands freed
+// memory back to the host, two threads faulting such memory at once made the
+// arcs' placement three times slower in most calls; one thread faulting it
+// all did not (benchmark/README.md).
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_HUGE_PAGES_H
 #define CGAL_MESH_GRADATION_INTERNAL_HUGE_PAGES_H
@@ -58,6 +64,26 @@ inline void advise_huge_pages(const void* p, std::size_t bytes)
 #else
   (void)p;
   (void)bytes;
+#endif
+}
+
+/// Faults in the whole 4 KiB pages of [p, p + bytes) now, on this thread, for
+/// writing (MADV_POPULATE_WRITE, Linux 5.14 and later). Only a hint, like
+/// advise_huge_pages(): returns whether the kernel did it; without effect for
+/// arrays under 2 MiB. The range must be mapped; what it holds is kept.
+inline bool populate_pages(void* p, std::size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE) && !defined(CGAL_MESH_GRADATION_NO_HUGE_PAGES)
+  constexpr std::uintptr_t page = 4096, smallest = std::uintptr_t(2) << 20;
+  if(bytes < smallest)
+    return false;
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + page - 1) & ~(page - 1);
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(page - 1);
+  return madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE) == 0;
+#else
+  (void)p;
+  (void)bytes;
+  return false;
 #endif
 }
 
