@@ -288,8 +288,8 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   // pass, on its own thread with `Parallel`, written down within the part;
   // then each part moves down to the end of the one before. Meshes that
   // report each edge once have no repeat, and nothing moves.
-  std::vector<std::size_t> part_begin(parts + 1), part_end(parts);
-  for(std::size_t part = 0; part <= parts; ++part)
+  std::vector<std::size_t> part_begin(parts), part_end(parts);
+  for(std::size_t part = 0; part < parts; ++part)
     part_begin[part] = row[part * n / parts];
   const auto drop_repeats = [&](std::size_t part) {
     const std::size_t first_row = part * n / parts, last_row = (part + 1) * n / parts;
@@ -297,8 +297,9 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
     assign_on_huge_pages(seen_by, n, Id(no_number));
     std::size_t out = part_begin[part], begin = part_begin[part];
     for(std::size_t u = first_row; u < last_row; ++u) {
-      // row[u + 1] is read before it is overwritten; the part's bounds come from part_begin.
-      const std::size_t end = u + 1 == last_row ? part_begin[part + 1] : row[u + 1];
+      // Read before the next row overwrites it; row[last_row] is the next
+      // part's first row, which no part writes.
+      const std::size_t end = row[u + 1];
       if(u != first_row)
         row[u] = out;
       for(std::size_t a = begin; a < end; ++a) {

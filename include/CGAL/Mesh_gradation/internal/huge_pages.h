@@ -49,18 +49,27 @@ namespace CGAL {
 namespace Mesh_gradation {
 namespace internal {
 
+#if defined(__linux__) && !defined(CGAL_MESH_GRADATION_NO_HUGE_PAGES)
+/// madvise() on the whole 4 KiB pages of [p, p + bytes), for arrays of 2 MiB
+/// or more; returns whether the kernel accepted it.
+inline bool advise_whole_pages(const void* p, std::size_t bytes, int advice)
+{
+  constexpr std::uintptr_t page = 4096, smallest = std::uintptr_t(2) << 20;
+  if(bytes < smallest)
+    return false;
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + page - 1) & ~(page - 1);
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(page - 1);
+  return madvise(reinterpret_cast<void*>(begin), end - begin, advice) == 0;
+}
+#endif
+
 /// Asks the kernel to back the whole 4 KiB pages of [p, p + bytes) with huge
 /// pages when they are first touched. Only a hint: without effect off Linux,
 /// for arrays under 2 MiB, or where the kernel declines.
 inline void advise_huge_pages(const void* p, std::size_t bytes)
 {
 #if defined(__linux__) && defined(MADV_HUGEPAGE) && !defined(CGAL_MESH_GRADATION_NO_HUGE_PAGES)
-  constexpr std::uintptr_t page = 4096, smallest = std::uintptr_t(2) << 20;
-  if(bytes < smallest)
-    return;
-  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + page - 1) & ~(page - 1);
-  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(page - 1);
-  (void)madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+  (void)advise_whole_pages(p, bytes, MADV_HUGEPAGE);
 #else
   (void)p;
   (void)bytes;
@@ -74,12 +83,7 @@ inline void advise_huge_pages(const void* p, std::size_t bytes)
 inline bool populate_pages(void* p, std::size_t bytes)
 {
 #if defined(__linux__) && defined(MADV_POPULATE_WRITE) && !defined(CGAL_MESH_GRADATION_NO_HUGE_PAGES)
-  constexpr std::uintptr_t page = 4096, smallest = std::uintptr_t(2) << 20;
-  if(bytes < smallest)
-    return false;
-  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + page - 1) & ~(page - 1);
-  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(page - 1);
-  return madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE) == 0;
+  return advise_whole_pages(p, bytes, MADV_POPULATE_WRITE);
 #else
   (void)p;
   (void)bytes;
