@@ -570,10 +570,14 @@ TEST_CASE("the blocks are the quantile slabs, and a parallel snapshot is the ser
   };
   const Parallel_snapshot parallel = on_threads(2, [&] { return Parallel_snapshot(g, dnp, "test"); });
   CHECK(is_serial_renumbered(parallel) && serial.graph_number.empty());
-  // Its arcs placed by 3 threads, each reading all the edges for its rows: still the same rows.
+  // Its arcs placed by 3 threads (two place them, each from half the edges)
+  // and by 4 (two ranges of rows, two threads to each): still the same rows.
   const Parallel_snapshot three = on_threads(3, [&] { return Parallel_snapshot(g, dnp, "test"); });
   CHECK(is_serial_renumbered(three) && three.graph_number == parallel.graph_number &&
         three.graph.arc_target == parallel.graph.arc_target);
+  const Parallel_snapshot four = on_threads(4, [&] { return Parallel_snapshot(g, dnp, "test"); });
+  CHECK(is_serial_renumbered(four) && four.graph_number == parallel.graph_number &&
+        four.graph.row_begin == parallel.graph.row_begin && four.graph.arc_target == parallel.graph.arc_target);
   // Rows as enumerated (what the calls take): the repeats and loops dropped as
   // well, the same rows on 2 and 3 threads, and once sorted the rows above.
   {

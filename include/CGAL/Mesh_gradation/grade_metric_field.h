@@ -311,8 +311,15 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
   std::array<double, D> first_sizes;
   bool per_axis = cap >= std::size_t(D) * m && internal::law_grades_per_axis(kernel, law) && n > 0 &&
                   axes.sizes_of(kernel, symmetric(get(metrics, snapshot.vertices[0])), first_sizes);
-  if(per_axis)
+  if(per_axis) {
     axes.resize(n);
+    // The threads below write the sizes all over their arrays at once: their
+    // pages are faulted in first, on this thread (huge_pages.h; on a
+    // million-vertex cube, the reading took 11 ms against 18).
+    if constexpr(parallel)
+      for(auto& sizes : axes.size)
+        internal::populate_pages(sizes.data(), sizes.size() * sizeof(double));
+  }
   std::atomic<std::size_t> first_invalid(none), first_not_diagonal(none);
   internal::for_each_range<parallel>(validate || per_axis ? n : 0, [&](std::size_t begin, std::size_t end) {
     for(std::size_t i = begin; i < end && i < first_invalid.load(); ++i) {

@@ -56,13 +56,32 @@ struct Has_edge_parts<Traits, Graph,
   : std::true_type
 {};
 
-/// Calls `f(pair)` for the pairs of the lists, the last list's last pair first.
-template <class PairLists, class F>
-void for_each_pair_last_to_first(const PairLists& lists, const F& f)
+/// Calls `f(pair)` for the pairs at positions [begin, end) of the lists taken
+/// one after the other, first to last if `Forward`, else last to first. (`f`
+/// is taken by value, and should capture by value what its loop reads: held
+/// by reference, each would be read again after every store of a vertex
+/// number, which may alias it; the placement below took twice as long.)
+template <bool Forward, class PairLists, class F>
+void for_each_pair_between(const PairLists& lists, std::size_t begin, std::size_t end, F f)
 {
-  for(auto list = lists.rbegin(); list != lists.rend(); ++list)
-    for(auto e = list->rbegin(); e != list->rend(); ++e)
-      f(*e);
+  std::size_t list_begin = 0; // the position of the list's first pair
+  std::vector<std::pair<std::size_t, std::size_t> > local(lists.size()); // [begin, end) within each list
+  for(std::size_t l = 0; l < lists.size(); ++l) {
+    const std::size_t list_end = list_begin + lists[l].size();
+    local[l] = {(std::min)((std::max)(begin, list_begin), list_end) - list_begin,
+                (std::max)((std::min)(end, list_end), list_begin) - list_begin};
+    list_begin = list_end;
+  }
+  for(std::size_t k = 0; k < lists.size(); ++k) {
+    const std::size_t l = Forward ? k : lists.size() - 1 - k;
+    const auto* const list = lists[l].data();
+    if constexpr(Forward)
+      for(std::size_t e = local[l].first; e < local[l].second; ++e)
+        f(list[e]);
+    else
+      for(std::size_t e = local[l].second; e-- > local[l].first;)
+        f(list[e]);
+  }
 }
 
 /// Moves the enumerated edges (`pairs`, lists of them), the degrees (`degree[u + 1]`), the
@@ -142,9 +161,12 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   }
   const std::size_t n = vertex_list.size();
   // The coordinates, on several threads with `Parallel` (the point map is
-  // only read), into storage that resize() leaves unwritten. An error names
-  // the first vertex by number, as one pass would.
+  // only read), into storage that resize() leaves unwritten, and faulted in
+  // first on this thread if several write it. An error names the first
+  // vertex by number, as one pass would.
   graph.position.resize(n);
+  if constexpr(Parallel)
+    populate_pages(graph.position.data(), n * sizeof(graph.position[0]));
   std::atomic<std::size_t> first_not_finite(n);
   for_each_range<Parallel>(n, [&](std::size_t begin, std::size_t end) {
     for(std::size_t i = begin; i < end; ++i) {
@@ -238,42 +260,70 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   if(!old_number.empty())
     renumber_pairs(old_number, pairs, row, vertex_list, graph.position);
 
-  // Compressed rows: row[u + 1] is first the end of row u, and each placed
-  // arc moves it down, so that it ends as the row's beginning, row[u]. Placing
-  // the edges last to first keeps them in enumeration order within each row:
-  // meshes enumerate edges nearly sorted, and sorting a sorted row (when the
-  // caller asks for sorted rows) is quick.
+  // Compressed rows: row u is [row[u], row[u + 1]) once the degrees are
+  // added up. Each row's arcs are placed in the order of the edges'
+  // enumeration: meshes enumerate edges nearly sorted, and sorting a sorted
+  // row (when the caller asks for sorted rows) is quick.
   for(std::size_t i = 0; i < n; ++i)
     row[i + 1] += row[i];
   target.resize(row[n]); // unwritten: the loops below write each entry once
-  // With `Parallel`, each thread reads all the pairs, last to first, and
-  // places only the arcs of its own rows: the rows are those of one pass over
-  // the lists, whatever the threads, and the random writes (100 ms of a
-  // million-point Delaunay mesh's snapshot) are shared. The arcs' pages are
+  // One thread places the pairs last to first, each arc at the end of its
+  // row, which moves down: row[u + 1] ends as row u's beginning. With
+  // `Parallel`, the rows are cut into ranges, two threads to a range, each
+  // placing only the arcs of its range's rows: one those of the first half of
+  // the pairs, first to last from each row's beginning, the other those of
+  // the second half, last to first from each row's end. The two meet where
+  // the row's arcs of the first half end, without counting them first, and
+  // the rows are those of one thread, whatever the threads. On a
+  // million-vertex cube, on two threads, the placement takes 7.5 ms, against
+  // 14 when each thread read all the pairs for its own rows, and 8.7 when that
+  // loop too captured by value (see for_each_pair_between()).
+  // The arcs' pages, and the threads' 16 bytes per vertex of places, are
   // faulted in first, here, so that the threads do not fault them at once
   // (huge_pages.h: 50 against 16 ms on a million-vertex cube, on a VM).
   const std::size_t parts = Parallel ? (std::min)(number_of_threads(), std::size_t(8)) : 1;
+  std::size_t pair_count = 0;
+  for(const Pair_list& list : pairs)
+    pair_count += list.size();
+  Id* const arcs = target.data();
   if(parts > 1) {
     populate_pages(target.data(), target.size() * sizeof(Id));
-    for_each_index_in_parallel(parts, [&](std::size_t part) {
-      const Id first_row = Id(part * n / parts), last_row = Id((part + 1) * n / parts);
-      for_each_pair_last_to_first(pairs, [&](const std::pair<Id, Id>& e) {
-        if(e.second >= first_row && e.second < last_row)
-          target[--row[e.second + 1]] = e.first;
-        if(e.first >= first_row && e.first < last_row)
-          target[--row[e.first + 1]] = e.second;
-      });
+    // Where the threads place their rows' next arcs: the first n for those
+    // that fill the rows from their beginnings, the last n from their ends.
+    Mapped_vector<std::size_t> next_arc(2 * n);
+    populate_pages(next_arc.data(), next_arc.size() * sizeof(std::size_t));
+    const std::size_t ranges = parts / 2;
+    for_each_index_in_parallel(2 * ranges, [&](std::size_t task) {
+      const Id first_row = Id(task / 2 * n / ranges), last_row = Id((task / 2 + 1) * n / ranges);
+      const auto mine = [first_row, last_row](Id u) { return u >= first_row && u < last_row; };
+      const bool from_end = task % 2 == 1;
+      std::size_t* const next = next_arc.data() + (from_end ? n : 0);
+      std::copy(row.begin() + first_row + from_end, row.begin() + last_row + from_end, next + first_row);
+      if(!from_end)
+        for_each_pair_between<true>(pairs, 0, pair_count / 2, [=](const std::pair<Id, Id>& e) {
+          if(mine(e.first))
+            arcs[next[e.first]++] = e.second;
+          if(mine(e.second))
+            arcs[next[e.second]++] = e.first;
+        });
+      else
+        for_each_pair_between<false>(pairs, pair_count / 2, pair_count, [=](const std::pair<Id, Id>& e) {
+          if(mine(e.first))
+            arcs[--next[e.first]] = e.second;
+          if(mine(e.second))
+            arcs[--next[e.second]] = e.first;
+        });
     });
   } else {
-    for_each_pair_last_to_first(pairs, [&](const std::pair<Id, Id>& e) {
-      target[--row[e.second + 1]] = e.first;
-      target[--row[e.first + 1]] = e.second;
+    std::size_t* const next = row.data() + 1; // next[u]: where row u's arcs begin, so far
+    for_each_pair_between<false>(pairs, 0, pair_count, [=](const std::pair<Id, Id>& e) {
+      arcs[--next[e.first]] = e.second;
+      arcs[--next[e.second]] = e.first;
     });
+    std::copy(row.begin() + 1, row.end(), row.begin());
+    row[n] = target.size();
   }
   decltype(pairs)().swap(pairs);
-  // Now row[u + 1] is where row u begins: shift down by one.
-  std::copy(row.begin() + 1, row.end(), row.begin());
-  row[n] = target.size();
 
   // Repeats (3D triangulations report an edge from each cell around it) are
   // dropped by marking each neighbour with the row that saw it: each row
