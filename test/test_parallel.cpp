@@ -579,19 +579,33 @@ TEST_CASE("the blocks are the quantile slabs, and a parallel snapshot is the ser
   CHECK(is_serial_renumbered(four) && four.graph_number == parallel.graph_number &&
         four.graph.row_begin == parallel.graph.row_begin && four.graph.arc_target == parallel.graph.arc_target);
   // Rows as enumerated (what the calls take): the repeats and loops dropped as
-  // well, the same rows on 2 and 3 threads, and once sorted the rows above.
+  // well, the same rows on 2, 3 and 4 threads, and once sorted the rows above.
   {
     const auto as_enumerated = MG::internal::Row_order::as_enumerated;
     Serial_snapshot serial_rows(g, dnp, "test", as_enumerated);
     Parallel_snapshot two_rows = on_threads(2, [&] { return Parallel_snapshot(g, dnp, "test", as_enumerated); });
     const Parallel_snapshot three_rows =
       on_threads(3, [&] { return Parallel_snapshot(g, dnp, "test", as_enumerated); });
+    const Parallel_snapshot four_rows =
+      on_threads(4, [&] { return Parallel_snapshot(g, dnp, "test", as_enumerated); });
     std::size_t unsorted_rows = 0;
     for(std::size_t u = 0; u < two_rows.number_of_vertices(); ++u)
       unsorted_rows += !std::is_sorted(two_rows.graph.arc_target.begin() + std::ptrdiff_t(two_rows.graph.row_begin[u]),
                                        two_rows.graph.arc_target.begin() + std::ptrdiff_t(two_rows.graph.row_begin[u + 1]));
     CHECK(unsorted_rows > two_rows.number_of_vertices() / 4 && two_rows.graph.row_begin == three_rows.graph.row_begin &&
-          two_rows.graph.arc_target == three_rows.graph.arc_target);
+          two_rows.graph.arc_target == three_rows.graph.arc_target &&
+          two_rows.graph.row_begin == four_rows.graph.row_begin && two_rows.graph.arc_target == four_rows.graph.arc_target);
+    // Each row in the serial row's order: the enumeration's, whatever the threads.
+    bool serial_order = two_rows.graph_number.size() == two_rows.number_of_vertices();
+    for(std::size_t i = 0; serial_order && i < two_rows.number_of_vertices(); ++i) {
+      const std::size_t old = two_rows.graph_number[i], begin = two_rows.graph.row_begin[i];
+      const std::size_t degree = two_rows.graph.row_begin[i + 1] - begin;
+      serial_order = degree == serial_rows.graph.row_begin[old + 1] - serial_rows.graph.row_begin[old];
+      for(std::size_t k = 0; serial_order && k < degree; ++k)
+        serial_order = two_rows.graph_number[two_rows.graph.arc_target[begin + k]] ==
+                       serial_rows.graph.arc_target[serial_rows.graph.row_begin[old] + k];
+    }
+    CHECK(serial_order);
     MG::internal::sort_rows<false>(serial_rows.graph);
     MG::internal::sort_rows<true>(two_rows.graph);
     CHECK(serial_rows.graph.row_begin == serial.graph.row_begin &&

@@ -315,7 +315,7 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
     axes.resize(n);
     // The threads below write the sizes all over their arrays at once: their
     // pages are faulted in first, on this thread (huge_pages.h; on a
-    // million-vertex cube, the reading took 11 ms against 18).
+    // million-vertex cube, the reading took 12 ms against 18).
     if constexpr(parallel)
       for(auto& sizes : axes.size)
         internal::populate_pages(sizes.data(), sizes.size() * sizeof(double));

@@ -60,7 +60,7 @@ struct Has_edge_parts<Traits, Graph,
 /// one after the other, first to last if `Forward`, else last to first. (`f`
 /// is taken by value, and should capture by value what its loop reads: held
 /// by reference, each would be read again after every store of a vertex
-/// number, which may alias it; the placement below took twice as long.)
+/// number, which may alias it: the placement below took 14 ms, against 8.7.)
 template <bool Forward, class PairLists, class F>
 void for_each_pair_between(const PairLists& lists, std::size_t begin, std::size_t end, F f)
 {
@@ -278,7 +278,7 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   // million-vertex cube, on two threads, the placement takes 7.5 ms, against
   // 14 when each thread read all the pairs for its own rows, and 8.7 when that
   // loop too captured by value (see for_each_pair_between()).
-  // The arcs' pages, and the threads' 16 bytes per vertex of places, are
+  // The arcs' pages, and the threads' cursors (16 bytes per vertex), are
   // faulted in first, here, so that the threads do not fault them at once
   // (huge_pages.h: 50 against 16 ms on a million-vertex cube, on a VM).
   const std::size_t parts = Parallel ? (std::min)(number_of_threads(), std::size_t(8)) : 1;
