@@ -13,7 +13,7 @@
 // Baselines run on the package's CSR snapshot; building it and their edge list
 // is not in their times. The package is timed twice: the whole public call
 // (snapshot + checks + traversal + commit) and its traversal alone on the same
-// snapshot (internal::run_worklist / internal::grade_sizes_exactly), the
+// snapshot (internal::run_sweep_traversal / internal::grade_sizes_exactly), the
 // like-for-like comparison with the baselines. On the diagonal field the call
 // grades axis by axis (the exact solution of a unique fixed point, user manual
 // section MGDiagonal), so "whole call" is that algorithm and "traversal" the
@@ -33,7 +33,7 @@
 #include <CGAL/Mesh_gradation/internal/Graph_snapshot.h>
 #include <CGAL/Mesh_gradation/internal/exact_size_gradation.h>
 #include <CGAL/Mesh_gradation/internal/per_axis_gradation.h>
-#include <CGAL/Mesh_gradation/internal/worklist_gradation.h>
+#include <CGAL/Mesh_gradation/internal/sweep_traversal.h>
 
 #include <boost/property_map/property_map.hpp>
 
@@ -177,10 +177,11 @@ void bench_cube(int n, const Options& o)
     input_sizes[i] = h.minCoeff();
   }
   typedef MG::parameters::Default_named_parameters NP;
-  const MG::internal::Graph_snapshot<Cube_mesh, NP> snapshot(cube, MG::parameters::default_values(), "bench");
+  MG::internal::Graph_snapshot<Cube_mesh, NP> snapshot(cube, MG::parameters::default_values(), "bench");
+  snapshot.renumber_along_hilbert_curve(); // as the call does for the traversal
   const auto& g = snapshot.graph;
   const std::size_t m = g.number_of_edges();
-  // Values by snapshot number (for the cube, the snapshot numbers are the indices).
+  // Values by snapshot number.
   std::vector<Metric> snap_input(nv);
   std::vector<double> snap_sizes(nv);
   for(std::size_t i = 0; i < nv; ++i) {
@@ -206,10 +207,13 @@ void bench_cube(int n, const Options& o)
       report = MG::grade_metric_field(cube, boost::make_iterator_property_map(f.begin(), boost::identity_property_map()),
                                       MG::parameters::gradation_ratio(gamma0));
     });
-    MG::internal::Worklist_result worklist;
+    MG::internal::Traversal_result worklist;
+    const MG::internal::Uniform_growth_rate rate{beta};
     const Timing t_package = time_runs(o.runs, snap_input, package, [&](std::vector<Metric>& v) {
-      worklist = MG::internal::run_worklist(g, table, law, settings, MG::internal::Uniform_growth_rate{beta}, none,
-                                            none, v, 1000 * m, [](std::size_t, std::size_t) {});
+      const MG::internal::Traversal_input<Law, 3, MG::internal::Uniform_growth_rate> traversal{
+        g, table, law, settings, rate, none, v};
+      worklist = MG::internal::run_sweep_traversal(traversal, MG::internal::Sweep_orders<3>(g), none, 1000 * m,
+                                                   [](std::size_t, std::size_t) {});
     });
     baseline::Result r_fifo, r_jacobi;
     const Timing t_fifo = time_runs(o.baseline_runs, snap_input, fifo, [&](std::vector<Metric>& v) {

@@ -21,6 +21,7 @@ typedef K::Point_3 Point_3;
 typedef MG::Eigen_metric_kernel<double, 2> K2;
 typedef MG::Eigen_metric_kernel<double, 3> K3;
 using graph_helpers::Graph;
+using graph_helpers::grade_in_orders_of;
 using graph_helpers::Indexed_graph;
 using graph_helpers::point_map;
 using graph_helpers::random_delaunay_3;
@@ -188,11 +189,13 @@ TEST_CASE("every law on random ellipsoids: converged, never coarser, gamma0 boun
     std::vector<Eigen::Matrix3d> again = M;
     CHECK(MG::grade_metric_field(ig.g, vector_map(again, ig.g), np).modified_vertices == 0);
     CHECK(again == M);
+    // Rotation equivariance, in the orders of the unrotated points (the
+    // public call orders its visits by the points it grades).
     std::vector<Eigen::Matrix3d> rotated;
     for(const auto& X : M0)
       rotated.push_back(Q * X * Q.transpose());
-    MG::grade_metric_field(ig.g, vector_map(rotated, ig.g),
-      MG::parameters::vertex_point_map(point_map(rotated_points, ig.g)).gradation_ratio(gamma0).gradation_law(law));
+    CHECK(grade_in_orders_of(dt.points, dt.points, dt.edges, M0, law, gamma0) == M);
+    rotated = grade_in_orders_of(dt.points, rotated_points, dt.edges, rotated, law, gamma0);
     std::size_t differ = 0;
     for(std::size_t i = 0; i < M.size(); ++i)
       differ += (rotated[i] - Q * M[i] * Q.transpose()).norm() > 1e-8 * M[i].norm();

@@ -56,6 +56,7 @@ using tensor_helpers::random_rotation;
 using tensor_helpers::rotation_2;
 using tensor_helpers::metric_from;
 using tensor_helpers::random_sizes;
+using graph_helpers::grade_in_orders_of;
 using graph_helpers::Indexed_graph;
 using graph_helpers::point_map;
 using graph_helpers::random_delaunay_3;
@@ -553,7 +554,8 @@ TEST_CASE("rotation equivariance, idempotence, never coarser on random ellipsoid
   CHECK(r2.modified_vertices == 0);
   CHECK(again == M);
   CHECK(r2.edge_visits == r2.number_of_edges);
-  // Rotation: grade(Q x, Q M Q^T) = Q grade(x, M) Q^T on the same graph.
+  // Rotation: grade(Q x, Q M Q^T) = Q grade(x, M) Q^T on the same graph, in
+  // the same order (the traversal's order follows the points: grade_in_orders_of()).
   const Eigen::Matrix3d Q = random_rotation(rng);
   std::vector<Point_3> rotated_points;
   std::vector<Eigen::Matrix3d> rotated;
@@ -562,12 +564,21 @@ TEST_CASE("rotation equivariance, idempotence, never coarser on random ellipsoid
     rotated_points.emplace_back(x[0], x[1], x[2]);
     rotated.push_back(Q * M0[i] * Q.transpose());
   }
-  MG::grade_metric_field(ig.g, vector_map(rotated, ig.g),
-                         MG::parameters::vertex_point_map(point_map(rotated_points, ig.g)).gradation_ratio(1.4));
+  const Worklist_seed_law law;
+  CHECK(grade_in_orders_of(dt.points, dt.points, dt.edges, M0, law, 1.4) == M); // the call's traversal
+  const auto graded_rotated = grade_in_orders_of(dt.points, rotated_points, dt.edges, rotated, law, 1.4);
   std::size_t differ = 0;
   for(std::size_t i = 0; i < M.size(); ++i)
-    differ += (rotated[i] - Q * M[i] * Q.transpose()).norm() > 1e-8 * M[i].norm();
+    differ += (graded_rotated[i] - Q * M[i] * Q.transpose()).norm() > 1e-8 * M[i].norm();
   CHECK(differ == 0);
+  // Through the public call, the rotated points are graded in another order:
+  // another fixed point, with the same invariants.
+  MG::grade_metric_field(ig.g, vector_map(rotated, ig.g),
+                         MG::parameters::vertex_point_map(point_map(rotated_points, ig.g)).gradation_ratio(1.4));
+  double worst_rotated = 0;
+  for(std::size_t i = 0; i < M.size(); ++i)
+    worst_rotated = std::min(worst_rotated, worst_coarsening(Eigen::Matrix3d(Q * M0[i] * Q.transpose()), rotated[i]));
+  CHECK(worst_rotated > -1e-9);
 }
 
 TEST_CASE("a rotated axis-aligned field equals the rotated scalar gradations (direction logic)")
@@ -631,7 +642,7 @@ TEST_CASE("the isotropic law through the same traversal reaches the Dijkstra fix
 
 // ---------------------------------------------------------------- determinism, termination
 
-TEST_CASE("same input, same output: edge order and memory layout do not matter")
+TEST_CASE("same input, same output: insertion order, edge order and memory layout do not matter")
 {
   std::mt19937 rng(13);
   std::uniform_real_distribution<double> u(0, 1);
@@ -642,10 +653,11 @@ TEST_CASE("same input, same output: edge order and memory layout do not matter")
   Dt a, b;
   for(const auto& p : pts)
     a.insert(p);
-  // b: the same vertices in the same order, but its cells rebuilt by inserting
-  // and removing extra points, so finite_edges() lists edges in another order.
-  for(const auto& p : pts)
-    b.insert(p);
+  // b: the same points inserted in the reverse order, and its cells rebuilt
+  // by inserting and removing extra points, so that finite_vertex_handles()
+  // and finite_edges() list vertices and edges in other orders.
+  for(auto p = pts.rbegin(); p != pts.rend(); ++p)
+    b.insert(*p);
   std::vector<Dt::Vertex_handle> extra;
   for(int i = 0; i < 300; ++i)
     extra.push_back(b.insert(Point_3(u(rng), u(rng), u(rng))));
@@ -661,6 +673,11 @@ TEST_CASE("same input, same output: edge order and memory layout do not matter")
   for(std::size_t i = 0; i < std::min(ea.size(), eb.size()); ++i)
     same_position += ea[i] == eb[i];
   CHECK(same_position < ea.size() / 2); // the enumerations really differ
+  std::size_t same_vertex_position = 0;
+  auto vb = b.finite_vertex_handles().begin();
+  for(auto va : a.finite_vertex_handles())
+    same_vertex_position += va->point() == (*vb++)->point();
+  CHECK(same_vertex_position < pts.size() / 2); // and so do the vertex enumerations
 
   std::map<Point_3, Eigen::Matrix3d> field;
   for(const auto& p : pts) {
@@ -689,7 +706,7 @@ TEST_CASE("same input, same output: edge order and memory layout do not matter")
 TEST_CASE("the literal mode may ratchet for thousands of visits: the cap stops it, converged == false")
 {
   // Found by a random search: three vertices in a row, two edges; the literal
-  // law needs 9162 visits, the default mode 8.
+  // law needs 9925 visits (in the order of the sweeps), the default mode 8.
   Graph g(3);
   boost::add_edge(0, 1, g);
   boost::add_edge(1, 2, g);
@@ -718,7 +735,7 @@ TEST_CASE("the literal mode may ratchet for thousands of visits: the cap stops i
   {
     auto m = M;
     const auto r = MG::grade_metric_field(g, vector_map(m, g), np.never_coarser(false));
-    CHECK(r.converged && r.edge_visits == 9162);
+    CHECK(r.converged && r.edge_visits == 9925);
   }
 }
 

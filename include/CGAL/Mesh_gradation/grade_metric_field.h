@@ -20,7 +20,7 @@
 #include <CGAL/Mesh_gradation/internal/parallel_for.h>
 #include <CGAL/Mesh_gradation/internal/parallel_gradation.h>
 #include <CGAL/Mesh_gradation/internal/per_axis_gradation.h>
-#include <CGAL/Mesh_gradation/internal/worklist_gradation.h>
+#include <CGAL/Mesh_gradation/internal/sweep_traversal.h>
 #include <CGAL/Mesh_gradation/parameters.h>
 
 #include <boost/property_map/property_map.hpp>
@@ -350,6 +350,12 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
     per_axis = false;
     axes = internal::Axis_sizes<D>();
   }
+  // The traversal names edges by arc positions, in 32 bits.
+  if(!per_axis && 2 * m > std::size_t((std::numeric_limits<std::uint32_t>::max)()))
+    throw Invalid_input_error(std::string(function_name) + ": more than 2^31 - 1 edges are not supported", "graph");
+  // The traversal's numbering (section MGTraversal), before anything is read by number.
+  if(!per_axis)
+    snapshot.renumber_along_hilbert_curve();
   std::vector<Metric> values;
   if(!per_axis) {
     internal::reserve_on_huge_pages(values, n);
@@ -366,31 +372,26 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
     log_ratio = internal::checked_vertex_log_ratios(
       snapshot, get_parameter(np, internal_np::vertex_gradation_ratio), function_name, validate);
 
-  // The traversal names edges by arc positions, in 32 bits.
-  if(!per_axis && 2 * m > std::size_t((std::numeric_limits<std::uint32_t>::max)()))
-    throw Invalid_input_error(std::string(function_name) + ": more than 2^31 - 1 edges are not supported", "graph");
-  if(!per_axis)
-    internal::sort_rows<parallel>(snapshot.graph);
   const internal::Edge_table edges = per_axis ? internal::Edge_table() : internal::Edge_table(snapshot.graph);
   const auto progress = [&](std::size_t visits, std::size_t queued) { visitor.on_progress(visits, queued); };
   const auto grade = [&](const auto& rate) {
     if(per_axis) {
       std::vector<unsigned char> seeds = changed;
       internal::add_neighbours(snapshot.graph, seeds);
-      internal::Worklist_result exact;
+      internal::Traversal_result exact;
       exact.edge_visits =
         internal::grade_per_axis<parallel>(snapshot.graph, snapshot.blocks, rate, frozen, seeds, axes);
       visitor.on_progress(exact.edge_visits, 0);
       return exact;
     }
+    const internal::Traversal_input<Law, D, std::decay_t<decltype(rate)> > input{
+      snapshot.graph, edges, law, settings, rate, frozen, values};
     if constexpr(parallel)
-      return internal::run_worklist_in_parallel(snapshot.graph, snapshot.blocks, edges, law, settings, rate, frozen,
-                                                changed, values, cap, progress);
+      return internal::run_sweep_traversal_in_parallel(input, snapshot.blocks, changed, cap, progress);
     else
-      return internal::run_worklist(snapshot.graph, edges, law, settings, rate, frozen, changed, values, cap,
-                                    progress);
+      return internal::run_sweep_traversal(input, internal::Sweep_orders<D>(snapshot.graph), changed, cap, progress);
   };
-  const internal::Worklist_result run = log_ratio.empty() ? grade(internal::Uniform_growth_rate{std::log(gamma0)})
+  const internal::Traversal_result run = log_ratio.empty() ? grade(internal::Uniform_growth_rate{std::log(gamma0)})
                                                           : grade(internal::Vertex_growth_rate{&log_ratio});
 
   Gradation_report report;

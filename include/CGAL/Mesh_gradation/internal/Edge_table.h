@@ -98,6 +98,13 @@ public:
     }
   }
 
+  /// The arc (y, x) of the arc a = (x, y) of x's row.
+  Id reverse_arc(Id x, std::size_t a) const
+  {
+    const Id y = target_[a];
+    return Id(std::lower_bound(target_ + row_[y], target_ + row_[y + 1], x) - target_);
+  }
+
 private:
   static constexpr std::size_t block = 64;
 

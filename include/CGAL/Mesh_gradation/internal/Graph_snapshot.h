@@ -10,6 +10,7 @@
 
 #include <CGAL/Mesh_gradation/Gradation_graph_traits.h>
 #include <CGAL/Mesh_gradation/internal/Edge_graph.h>
+#include <CGAL/Mesh_gradation/internal/Hilbert_numbering.h>
 #include <CGAL/Mesh_gradation/internal/Vertex_blocks.h>
 #include <CGAL/Mesh_gradation/internal/Vertex_numbering.h>
 #include <CGAL/Mesh_gradation/internal/build_edge_graph.h>
@@ -21,9 +22,11 @@
 
 #include <boost/property_map/property_map.hpp>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -131,6 +134,52 @@ struct Graph_snapshot
   }
 
   std::size_t number_of_vertices() const { return vertices.size(); }
+
+  /// Renumbers the vertices along a Hilbert curve of their points, equal
+  /// points by their number in the graph (Hilbert_numbering.h), and sorts the
+  /// rows: the numbering of the tensor traversal. A function of the points and
+  /// the graph's enumeration only, so the same whatever the threads.
+  void renumber_along_hilbert_curve()
+  {
+    const std::size_t n = number_of_vertices();
+    struct Graph_numbers
+    {
+      const Graph_snapshot* s;
+      std::size_t operator[](std::size_t i) const { return s->number_in_graph(i); }
+    } tie{this};
+    const std::vector<std::uint32_t> order = hilbert_order<dimension>(graph.position, tie);
+    std::vector<std::uint32_t> new_number(n);
+    for(std::size_t k = 0; k < n; ++k)
+      new_number[order[k]] = std::uint32_t(k);
+
+    Edge_graph<dimension> renumbered;
+    renumbered.row_begin.resize(n + 1);
+    renumbered.row_begin[0] = 0;
+    for(std::size_t k = 0; k < n; ++k)
+      renumbered.row_begin[k + 1] =
+        renumbered.row_begin[k] + (graph.row_begin[order[k] + 1] - graph.row_begin[order[k]]);
+    renumbered.arc_target.resize(graph.number_of_arcs()); // unwritten: filled below
+    renumbered.position.resize(n);
+    Mapped_vector<vertex_descriptor> renumbered_vertices;
+    renumbered_vertices.reserve(n);
+    Mapped_vector<std::uint32_t> renumbered_graph_number(n);
+    for(std::size_t k = 0; k < n; ++k) {
+      const std::size_t u = order[k];
+      std::size_t a = renumbered.row_begin[k];
+      for(std::size_t b = graph.row_begin[u]; b < graph.row_begin[u + 1]; ++b)
+        renumbered.arc_target[a++] = new_number[graph.arc_target[b]];
+      std::sort(renumbered.arc_target.begin() + std::ptrdiff_t(renumbered.row_begin[k]),
+                renumbered.arc_target.begin() + std::ptrdiff_t(a));
+      renumbered.position[k] = graph.position[u];
+      renumbered_vertices.push_back(vertices[u]);
+      renumbered_graph_number[k] = std::uint32_t(number_in_graph(u));
+    }
+    graph = std::move(renumbered);
+    vertices = std::move(renumbered_vertices);
+    graph_number = std::move(renumbered_graph_number);
+    if constexpr(Parallel)
+      blocks = Vertex_blocks(graph.position);
+  }
 
   /// The number of vertex i in the graph's enumeration, as errors name it.
   std::size_t number_in_graph(std::size_t i) const { return graph_number.empty() ? i : graph_number[i]; }

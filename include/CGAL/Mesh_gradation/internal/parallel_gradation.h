@@ -11,8 +11,8 @@
 // seams, the rest. The scopes of one phase share no vertex, so each runs the
 // serial algorithm on its own edges in its own thread, with no lock and no
 // race; a scope starts from what changed since it last ran (for sizes its
-// changed vertices, for tensors its edges with a changed end, in canonical
-// order). Rounds repeat until one changes nothing.
+// changed vertices, for tensors its edges with a changed end, swept in the
+// orders of the scope's own vertices). Rounds repeat until one changes nothing.
 //
 // Determinism: the blocks depend on the points only, and each scope's run
 // only on what the earlier phases left, so the result is the same whatever
@@ -30,7 +30,7 @@
 #include <CGAL/Mesh_gradation/internal/exact_size_gradation.h>
 #include <CGAL/Mesh_gradation/internal/huge_pages.h>
 #include <CGAL/Mesh_gradation/internal/parallel_for.h>
-#include <CGAL/Mesh_gradation/internal/worklist_gradation.h>
+#include <CGAL/Mesh_gradation/internal/sweep_traversal.h>
 
 #include <CGAL/tags.h>
 
@@ -93,39 +93,87 @@ bool run_rounds(const Vertex_blocks& blocks, std::size_t maximum_visits, std::si
   }
 }
 
-/// The parallel version of run_worklist(), same arguments and guarantees but
-/// the processing order (see the top of this file), on the blocks of `g`.
-template <class Law, int Dimension, class GrowthRate, class Progress>
-Worklist_result run_worklist_in_parallel(const Edge_graph<Dimension>& g, const Vertex_blocks& blocks,
-                                         const Edge_table& edges, const Law& law, const Gradation_settings& settings,
-                                         const GrowthRate& rate, const std::vector<unsigned char>& frozen,
-                                         const std::vector<unsigned char>& changed,
-                                         std::vector<typename Law::Metric>& values,
-                                         std::size_t maximum_visits, Progress&& on_progress)
+/// The vertices with an edge in each scope that is not a block's inside (a
+/// block's inside has all the block's members), by increasing number; by
+/// scope, the insides' lists empty. Each block finds its own, and the lists
+/// of the two blocks of a seam are merged.
+template <int Dimension>
+std::vector<std::vector<std::uint32_t> > seam_and_rest_vertices(const Edge_graph<Dimension>& graph,
+                                                                 const Vertex_blocks& blocks)
 {
-  const std::size_t n = g.number_of_vertices(), m = edges.size();
-  Worklist_result result;
-  if(m == 0)
+  const std::size_t count = blocks.count(), rest = blocks.rest();
+  std::vector<std::vector<std::uint32_t> > ends(blocks.number_of_scopes());
+  struct Block_ends
+  {
+    std::vector<std::uint32_t> lower_seam, upper_seam, long_edges; // with b - 1, with b + 1, the rest
+  };
+  std::vector<Block_ends> found(count);
+  for_each_index_in_parallel(count, [&](std::size_t b) {
+    Block_ends& mine = found[b];
+    for(const std::uint32_t u : blocks.members(b)) {
+      bool lower = false, upper = false, farther = false;
+      for(std::size_t a = graph.row_begin[u]; a < graph.row_begin[u + 1]; ++a) {
+        const std::size_t c = blocks.block(graph.arc_target[a]);
+        if(c != b) {
+          lower = lower || c + 1 == b;
+          upper = upper || c == b + 1;
+          farther = farther || (c + 1 != b && c != b + 1);
+        }
+      }
+      if(lower)
+        mine.lower_seam.push_back(u);
+      if(upper)
+        mine.upper_seam.push_back(u);
+      if(farther)
+        mine.long_edges.push_back(u);
+    }
+  });
+  for_each_index_in_parallel(count > 0 ? count - 1 : 0, [&](std::size_t b) {
+    std::vector<std::uint32_t>& seam = ends[count + b];
+    const std::vector<std::uint32_t>& below = found[b].upper_seam;
+    const std::vector<std::uint32_t>& above = found[b + 1].lower_seam;
+    seam.resize(below.size() + above.size());
+    std::merge(below.begin(), below.end(), above.begin(), above.end(), seam.begin());
+  });
+  if(count > 1) {
+    for(const Block_ends& mine : found)
+      ends[rest].insert(ends[rest].end(), mine.long_edges.begin(), mine.long_edges.end());
+    std::sort(ends[rest].begin(), ends[rest].end());
+  }
+  return ends;
+}
+
+/// The parallel version of run_sweep_traversal(), same arguments and
+/// guarantees but the processing order (see the top of this file), on the
+/// blocks of the graph: each scope is swept as the serial traversal sweeps
+/// the whole graph, in the orders of its own vertices.
+template <class Law, int Dimension, class GrowthRate, class Progress>
+Traversal_result run_sweep_traversal_in_parallel(const Traversal_input<Law, Dimension, GrowthRate>& input,
+                                                 const Vertex_blocks& blocks,
+                                                 const std::vector<unsigned char>& changed,
+                                                 std::size_t maximum_visits, Progress&& on_progress)
+{
+  const Edge_graph<Dimension>& g = input.graph;
+  const Edge_table& edges = input.edges;
+  const std::size_t n = g.number_of_vertices();
+  Traversal_result result;
+  if(edges.size() == 0)
     return result;
   const std::size_t number_of_scopes = blocks.number_of_scopes();
-  // Counted first, so that each scope's edges are written once, into storage
-  // of the right size (growing them would fault their pages in twice).
-  std::vector<std::vector<std::uint32_t> > scope_edges(number_of_scopes), rings(number_of_scopes);
-  std::vector<std::size_t> scope_size(number_of_scopes, 0);
-  edges.for_each_edge([&](std::uint32_t, std::uint32_t u, std::uint32_t v) { ++scope_size[blocks.scope(u, v)]; });
-  for(std::size_t s = 0; s < number_of_scopes; ++s) {
-    reserve_on_huge_pages(scope_edges[s], scope_size[s]);
-    assign_on_huge_pages(rings[s], scope_size[s], std::uint32_t(0));
-  }
-  edges.for_each_edge([&](std::uint32_t e, std::uint32_t u, std::uint32_t v) {
-    scope_edges[blocks.scope(u, v)].push_back(e);
-  });
+  const std::vector<std::vector<std::uint32_t> > ends = seam_and_rest_vertices(g, blocks);
+  const auto vertices_of = [&](std::size_t s) {
+    return s < blocks.count() ? blocks.members(s)
+                              : Vertex_blocks::Vertex_range(ends[s].data(), ends[s].data() + ends[s].size());
+  };
+  const Sweep_orders<Dimension> all(g);
+  std::vector<Sweep_orders<Dimension> > orders(number_of_scopes);
+  for_each_index_in_parallel(number_of_scopes,
+                             [&](std::size_t s) { orders[s] = Sweep_orders<Dimension>(all, vertices_of(s)); });
 
-  Worklist_state<Law, true> state(n, edges.name_bound());
+  Traversal_state<Law, true> state(n, edges.name_bound());
   // The phase that last changed each vertex (0: the input; -1 for the
   // vertices a local regrading need not look at), and that last ran each scope.
-  Mapped_vector<int> stamp;
-  assign_on_huge_pages(stamp, n, changed.empty() ? 0 : -1);
+  std::vector<int> stamp(n, changed.empty() ? 0 : -1);
   for(std::size_t v = 0; v < changed.size(); ++v)
     if(changed[v])
       stamp[v] = 0;
@@ -133,21 +181,19 @@ Worklist_result run_worklist_in_parallel(const Edge_graph<Dimension>& g, const V
 
   const auto run_scope = [&](std::size_t s, int phase_id, std::size_t budget, std::size_t& visits,
                              bool& finished) {
-    std::vector<std::uint32_t>& ring = rings[s];
-    std::size_t count = 0;
-    for(const std::uint32_t e : scope_edges[s])
-      if((std::max)(stamp[edges.first(e)], stamp[edges.second(e)]) > last_run[s]) {
-        state.flags.queue(e);
-        ring[count++] = e;
-      }
-    bool scope_changed = false;
     const auto in_scope = [&](std::uint32_t u, std::uint32_t v) { return blocks.scope(u, v) == s; };
+    // The scope's edges with an end changed since it last ran start dirty.
+    std::size_t dirty = 0;
+    for(const std::uint32_t v : vertices_of(s))
+      if(stamp[v] > last_run[s])
+        dirty += flag_edges_of(v, g, edges, state, in_scope);
+    bool scope_changed = false;
     const auto on_change = [&](std::uint32_t v) {
       stamp[v] = phase_id;
       scope_changed = true;
     };
-    finished = run_queue(g, edges, law, settings, rate, frozen, values, state, ring, count, in_scope, on_change,
-                         budget, visits, [](std::size_t, std::size_t) {});
+    finished = run_sweeps(input, state, orders[s], dirty, in_scope, on_change, budget, visits,
+                          [](std::size_t, std::size_t) {});
     last_run[s] = phase_id;
     return scope_changed;
   };
@@ -166,51 +212,8 @@ class Parallel_size_grading
 public:
   /// On the blocks of `graph`, which must outlive the object, as the graph.
   Parallel_size_grading(const Edge_graph<Dimension>& graph, const Vertex_blocks& blocks)
-    : graph_(graph), blocks_(blocks), ends_(blocks_.number_of_scopes())
-  {
-    // The vertices with an arc in each seam and in the rest: a block's inside
-    // has all the block's vertices, a seam only those along the cut. Each
-    // block finds its own, by increasing number, and the lists of the two
-    // blocks of a seam are merged.
-    const std::size_t count = blocks_.count(), rest = blocks_.rest();
-    struct Block_ends
-    {
-      std::vector<std::uint32_t> lower_seam, upper_seam, long_edges; // with b - 1, with b + 1, the rest
-    };
-    std::vector<Block_ends> found(count);
-    for_each_index_in_parallel(count, [&](std::size_t b) {
-      Block_ends& mine = found[b];
-      for(const std::uint32_t u : blocks_.members(b)) {
-        bool lower = false, upper = false, farther = false;
-        for(std::size_t a = graph.row_begin[u]; a < graph.row_begin[u + 1]; ++a) {
-          const std::size_t c = blocks_.block(graph.arc_target[a]);
-          if(c != b) {
-            lower = lower || c + 1 == b;
-            upper = upper || c == b + 1;
-            farther = farther || (c + 1 != b && c != b + 1);
-          }
-        }
-        if(lower)
-          mine.lower_seam.push_back(u);
-        if(upper)
-          mine.upper_seam.push_back(u);
-        if(farther)
-          mine.long_edges.push_back(u);
-      }
-    });
-    for_each_index_in_parallel(count > 0 ? count - 1 : 0, [&](std::size_t b) {
-      std::vector<std::uint32_t>& seam = ends_[count + b];
-      const std::vector<std::uint32_t>& below = found[b].upper_seam;
-      const std::vector<std::uint32_t>& above = found[b + 1].lower_seam;
-      seam.resize(below.size() + above.size());
-      std::merge(below.begin(), below.end(), above.begin(), above.end(), seam.begin());
-    });
-    if(count > 1) {
-      for(const Block_ends& mine : found)
-        ends_[rest].insert(ends_[rest].end(), mine.long_edges.begin(), mine.long_edges.end());
-      std::sort(ends_[rest].begin(), ends_[rest].end());
-    }
-  }
+    : graph_(graph), blocks_(blocks), ends_(seam_and_rest_vertices(graph, blocks))
+  {}
 
   /// Grades `h` in place, as grade_sizes_exactly(); returns the arcs examined.
   template <class GrowthRate, class Sizes>
