@@ -24,7 +24,9 @@ endif()
 
 option(MESH_GRADATION_WARNINGS_AS_ERRORS "Treat warnings of the project's own targets as errors" OFF)
 option(MESH_GRADATION_BUILD_EXAMPLES "Build the examples" ON)
-option(MESH_GRADATION_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# The benchmarks (benchmark/README.md) are not needed by any test and cost about as much
+# to compile as the tests: off by default, -DMESH_GRADATION_BUILD_BENCHMARKS=ON adds them.
+option(MESH_GRADATION_BUILD_BENCHMARKS "Build the benchmarks" OFF)
 
 # The library: header only.
 add_library(CGAL_Mesh_gradation INTERFACE)
