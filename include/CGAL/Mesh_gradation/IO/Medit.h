@@ -127,6 +127,7 @@ public:
     data_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     if(in.bad())
       throw Medit_parse_error(file_name, 0, "read error");
+    refuse_binary_content();
   }
 
   /// The next token, or `false` at the end of the file.
@@ -235,6 +236,24 @@ public:
 private:
   static bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
 
+  // Whatever the file's name: a control byte other than white space (a .meshb
+  // or .solb starts with the integer 1, bytes 01 00 00 00) means binary data,
+  // which is refused without quoting it; an empty file is said to be empty.
+  // Bytes >= 0x80 are allowed (UTF-8 comments).
+  void refuse_binary_content() const
+  {
+    bool only_space = true;
+    for(std::size_t i = 0; i < data_.size(); ++i) {
+      const unsigned char c = static_cast<unsigned char>(data_[i]);
+      if((c < 0x20 && !is_space(data_[i])) || c == 0x7f)
+        fail(0, "binary content (byte " + std::to_string(i) + " is " + std::to_string(unsigned(c)) +
+                  "): only ASCII Medit files are read (a binary .meshb / .solb?)");
+      only_space = only_space && is_space(data_[i]);
+    }
+    if(only_space)
+      fail(0, data_.empty() ? "the file is empty" : "the file holds only white space");
+  }
+
   // A keyword where a number was expected usually means a count too large.
   static std::string keyword_hint(const std::string& text)
   {
@@ -313,8 +332,13 @@ void read_elements(Medit_tokenizer& in, const std::string& section, std::size_t 
   elements.resize(n);
   for(std::size_t i = 0; i < n; ++i) {
     const std::string what = section + " entry " + std::to_string(i + 1) + " of " + std::to_string(n);
-    for(std::size_t k = 0; k < N; ++k)
+    for(std::size_t k = 0; k < N; ++k) {
       elements[i].vertices[k] = in.vertex_index(number_of_vertices, what);
+      for(std::size_t j = 0; j < k; ++j)
+        if(elements[i].vertices[j] == elements[i].vertices[k])
+          in.fail(in.line(), "vertex " + std::to_string(elements[i].vertices[k] + 1) + " appears twice in " + what +
+                               " (a degenerate element)");
+    }
     elements[i].reference = long(in.integer("the reference of " + what));
   }
 }
@@ -469,6 +493,9 @@ inline void read_medit_mesh(const std::string& file_name, Medit_mesh& mesh)
       internal::read_elements(in, "Tetrahedra", m.points.size(), m.tetrahedra);
     } else {
       std::size_t width = 0;
+      if(t.text == "SolAtVertices")
+        in.fail(t.line, "SolAtVertices in a .mesh file: this is a solution (.sol) file; "
+                        "is it given in place of the mesh (order: the mesh, then the solution)?");
       if(!internal::other_section_width(t.text, width))
         internal::unexpected_token(in, t, last_section);
       if(width == 0) {
@@ -523,6 +550,9 @@ inline void read_medit_sol(const std::string& file_name, const Medit_mesh* mesh,
                                   " differs from its mesh's, " + std::to_string(mesh->dimension));
       continue;
     }
+    if(t.text == "Vertices" || t.text == "Edges" || t.text == "Triangles" || t.text == "Tetrahedra")
+      in.fail(t.line, t.text + " in a .sol file: this is a mesh (.mesh) file; "
+                               "is it given in place of the solution (order: the mesh, then the solution)?");
     if(t.text != "SolAtVertices")
       unexpected_token(in, t, last_section);
     if(has_field)
@@ -545,11 +575,26 @@ inline void read_medit_sol(const std::string& file_name, const Medit_mesh* mesh,
     s.dimension = dimension;
     const std::size_t k = s.components();
     s.values.resize(n * k);
+    // One vertex per line, as every writer of the format does: a line with too
+    // few or too many values is reported at that line, not where the shift shows.
+    const std::string entry = k == 1 ? "a size" : "a tensor of " + std::to_string(k) + " components";
+    std::size_t previous_line = in.line();
     for(std::size_t i = 0; i < n; ++i) {
       const std::string what = "vertex " + std::to_string(i + 1) + " of " + std::to_string(n);
       std::size_t first_line = 0;
-      for(std::size_t c = 0; c < k; ++c)
-        s.values[i * k + c] = in.real("a value of " + what, c == 0 ? &first_line : nullptr);
+      for(std::size_t c = 0; c < k; ++c) {
+        std::size_t line = 0;
+        s.values[i * k + c] = in.real("a value of " + what, &line);
+        if(c == 0) {
+          first_line = line;
+          if(i > 0 && line == previous_line)
+            in.fail(line, "more values on this line than " + entry + " (vertex " + std::to_string(i) + " of " +
+                            std::to_string(n) + "): one vertex per line");
+        } else if(line != first_line)
+          in.fail(first_line, "this line holds " + std::to_string(c) + " value" + (c > 1 ? "s" : "") + ", " + entry +
+                                " is expected (" + what + "): one vertex per line");
+      }
+      previous_line = first_line;
       const double* v = &s.values[i * k];
       if(k == 1 && !(v[0] > 0))
         in.fail(first_line, "the size of " + what + " is not > 0");
