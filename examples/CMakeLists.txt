@@ -26,14 +26,14 @@ if(BUILD_TESTING)
   set_tests_properties(tool_help PROPERTIES PASS_REGULAR_EXPRESSION "Usage: mesh_gradation")
   set_property(GLOBAL APPEND PROPERTY MESH_GRADATION_RUN_EXAMPLES mesh_gradation_tool.cpp)
   add_test(NAME tool_report COMMAND mesh_gradation ${MESH_GRADATION_TEST_DATA}/cube.mesh
-                                    ${MESH_GRADATION_TEST_DATA}/cube_metric.sol --gradation-ratio 2)
+                                    ${MESH_GRADATION_TEST_DATA}/cube_metric.sol --gradation-ratio 2 --report-only)
   set_tests_properties(tool_report PROPERTIES PASS_REGULAR_EXPRESSION "modified vertices +[1-9]")
   # Bad input: non-zero exit and one line naming the file and the line.
   add_test(NAME tool_bad_input COMMAND mesh_gradation ${MESH_GRADATION_TEST_DATA}/square.mesh
-                                       ${MESH_GRADATION_TEST_DATA}/square_not_positive.sol)
+                                       ${MESH_GRADATION_TEST_DATA}/square_not_positive.sol --report-only)
   set_tests_properties(tool_bad_input PROPERTIES WILL_FAIL TRUE)
   add_test(NAME tool_bad_input_message COMMAND mesh_gradation ${MESH_GRADATION_TEST_DATA}/square.mesh
-                                               ${MESH_GRADATION_TEST_DATA}/square_not_positive.sol)
+                                               ${MESH_GRADATION_TEST_DATA}/square_not_positive.sol --report-only)
   set_tests_properties(tool_bad_input_message PROPERTIES
     PASS_REGULAR_EXPRESSION "square_not_positive.sol:9: the tensor of vertex 4 of 9 is not positive definite")
 endif()

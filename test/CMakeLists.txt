@@ -33,3 +33,32 @@ if(MESH_GRADATION_BUILD_EXAMPLES)
   add_dependencies(test_io mesh_gradation)
 endif()
 mesh_gradation_test(test_robustness)
+
+# The .vtu files that test_io writes, opened by VTK's own reader (Debian: python3-vtk9)
+# and compared with the package's values that test_io writes beside them.
+find_program(MESH_GRADATION_PYTHON3 NAMES python3)
+set(MESH_GRADATION_VTK_PYTHON "")
+foreach(candidate IN ITEMS ${MESH_GRADATION_PYTHON3} /usr/bin/python3)
+  if(NOT MESH_GRADATION_VTK_PYTHON AND EXISTS "${candidate}")
+    execute_process(COMMAND "${candidate}" -c "import vtkmodules.vtkIOXML"
+                    RESULT_VARIABLE no_vtk OUTPUT_QUIET ERROR_QUIET)
+    if(no_vtk EQUAL 0)
+      set(MESH_GRADATION_VTK_PYTHON "${candidate}")
+    endif()
+  endif()
+endforeach()
+if(MESH_GRADATION_VTK_PYTHON)
+  message(STATUS "Mesh_gradation: VTK's Python reader found (${MESH_GRADATION_VTK_PYTHON}), test vtu_read_by_vtk enabled")
+  if(MESH_GRADATION_BUILD_EXAMPLES)
+    set(vtu_files 7) # 5 from the writers, 2 from the tool
+  else()
+    set(vtu_files 5)
+  endif()
+  set_tests_properties(test_io PROPERTIES FIXTURES_SETUP vtu_files)
+  add_test(NAME vtu_read_by_vtk
+           COMMAND ${MESH_GRADATION_VTK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_vtu_files.py
+                   ${CMAKE_CURRENT_BINARY_DIR}/test_io_output ${vtu_files})
+  set_tests_properties(vtu_read_by_vtk PROPERTIES FIXTURES_REQUIRED vtu_files)
+else()
+  message(STATUS "Mesh_gradation: no python3 with VTK (apt-get install python3-vtk9), test vtu_read_by_vtk not run")
+endif()

@@ -1,8 +1,11 @@
 // Copyright (c) 2026 The Mesh_gradation authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Medit .mesh / .sol reading and writing, the .vtu writer, and the
-// mesh_gradation tool run on the small files of test/data.
+// Medit .mesh / .sol reading and writing, the .vtu writers, the measures the
+// tool reports, and the mesh_gradation tool run on the small files of test/data.
+// Beside each .vtu file it writes, the test writes <file>.expected.json, the
+// package's values that test/check_vtu_files.py compares with what VTK's own
+// reader finds in the file (CTest test vtu_read_by_vtk).
 
 #include "test_harness.h"
 
@@ -36,9 +39,15 @@ namespace {
 
 const std::string data_dir = MESH_GRADATION_TEST_DATA_DIR;
 
+// The output folder, emptied on first use: test/check_vtu_files.py checks every
+// .vtu file in it, so none may be left from an earlier run.
 std::string output_path(const std::string& name)
 {
-  std::filesystem::create_directories(MESH_GRADATION_TEST_OUTPUT_DIR);
+  static const bool emptied = [] {
+    std::filesystem::remove_all(MESH_GRADATION_TEST_OUTPUT_DIR);
+    return std::filesystem::create_directories(MESH_GRADATION_TEST_OUTPUT_DIR);
+  }();
+  (void)emptied;
   return std::string(MESH_GRADATION_TEST_OUTPUT_DIR) + "/" + name;
 }
 
@@ -75,16 +84,90 @@ Eigen::Matrix<double, D, D> random_metric(std::mt19937& rng)
   return (M + M.transpose()) / 2;
 }
 
-#ifdef MESH_GRADATION_TOOL
-// Runs the tool; returns its exit status, its standard error in `err`.
-int run_tool(const std::string& arguments, std::string& err)
+// What a .vtu file must hold, for test/check_vtu_files.py: the point and cell
+// counts, the VTK cell types, and each array (name, components, values).
+struct Expected_vtu
 {
-  const std::string err_file = output_path("tool_stderr.txt");
-  const std::string command =
-    std::string("\"") + MESH_GRADATION_TOOL + "\" " + arguments + " > /dev/null 2> \"" + err_file + "\"";
+  std::size_t points = 0;
+  std::vector<int> cell_types;
+  std::vector<std::pair<std::string, std::pair<int, std::vector<double> > > > point_data, cell_data;
+};
+
+std::string json_numbers(const std::vector<double>& v)
+{
+  std::string out = "[";
+  for(std::size_t i = 0; i < v.size(); ++i) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof(buffer), "%.17g", v[i]);
+    out += (i ? "," : "") + std::string(buffer);
+  }
+  return out + "]";
+}
+
+void write_expected(const std::string& vtu, const Expected_vtu& e)
+{
+  std::ostringstream o;
+  o << "{\"points\": " << e.points << ", \"cell_types\": "
+    << json_numbers(std::vector<double>(e.cell_types.begin(), e.cell_types.end()));
+  for(const auto& [key, arrays] : {std::make_pair("point_data", &e.point_data), std::make_pair("cell_data", &e.cell_data)}) {
+    o << ", \"" << key << "\": {";
+    for(std::size_t i = 0; i < arrays->size(); ++i)
+      o << (i ? ", " : "") << "\"" << (*arrays)[i].first << "\": {\"components\": " << (*arrays)[i].second.first
+        << ", \"values\": " << json_numbers((*arrays)[i].second.second) << "}";
+    o << "}";
+  }
+  o << "}\n";
+  std::ofstream(vtu + ".expected.json") << o.str();
+}
+
+template <class Container>
+std::vector<double> as_doubles(const Container& c)
+{
+  return std::vector<double>(c.begin(), c.end());
+}
+
+// The point data write_vtu() writes for a metric field, computed here from the tensors.
+template <int D>
+void add_metric_point_data(Expected_vtu& e, const std::vector<Eigen::Matrix<double, D, D> >& M)
+{
+  std::vector<double> size, metric, aspect;
+  for(const auto& m : M) {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, D, D> > s(m);
+    size.push_back(1 / std::sqrt(s.eigenvalues()[D - 1]));
+    aspect.push_back(std::sqrt(s.eigenvalues()[D - 1] / s.eigenvalues()[0]));
+    for(int i = 0; i < 3; ++i)
+      for(int j = 0; j < 3; ++j)
+        metric.push_back(i < D && j < D ? m(i, j) : double(i == j));
+  }
+  e.point_data.push_back({"size", {1, size}});
+  e.point_data.push_back({"metric", {9, metric}});
+  e.point_data.push_back({"aspect_ratio", {1, aspect}});
+}
+
+#ifdef MESH_GRADATION_TOOL
+// Runs the tool; returns its exit status, its standard error in `err` and its output in `out`.
+int run_tool(const std::string& arguments, std::string& err, std::string* out = nullptr)
+{
+  const std::string err_file = output_path("tool_stderr.txt"), out_file = output_path("tool_stdout.txt");
+  const std::string command = std::string("\"") + MESH_GRADATION_TOOL + "\" " + arguments + " > \"" + out_file +
+                              "\" 2> \"" + err_file + "\"";
   const int status = std::system(command.c_str());
   err = file_text(err_file);
+  if(out)
+    *out = file_text(out_file);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// The "before -> after" pair of numbers after `label` ("largest 2.7 -> 1.5") in the report.
+std::pair<double, double> reported_largest(const std::string& report, const std::string& label)
+{
+  const std::size_t at = report.find(label);
+  if(at == std::string::npos)
+    return {-1, -1};
+  const std::size_t l = report.find("largest ", at);
+  double before = -1, after = -1;
+  std::sscanf(report.c_str() + l, "largest %lf -> %lf", &before, &after);
+  return {before, after};
 }
 #endif
 
@@ -214,6 +297,29 @@ TEST_CASE("malformed files: the right error, the right line, nothing filled")
     {"sol_nan.sol", true, good_mesh_head + "SolAtVertices\n4\n1 3\n1 0 1\n1 nan 1\n1 0 1\n1 0 1\nEnd\n", 7,
      "not finite"},
     {"sol_type.sol", true, good_mesh_head + "SolAtVertices\n4\n1 2\n", 5, "field type 2"},
+    // A line with too few or too many values is reported at that line.
+    {"sol_tensor_2_values.sol", true, good_mesh_head + "SolAtVertices\n4\n1 3\n1 0 1\n1 0\n1 0 1\n1 0 1\nEnd\n", 7,
+     "this line holds 2 values, a tensor of 3 components is expected (vertex 2 of 4)"},
+    {"sol_scalar_2_values.sol", true, good_mesh_head + "SolAtVertices\n4\n1 1\n1\n1 2\n1\n1\nEnd\n", 7,
+     "more values on this line than a size (vertex 2 of 4)"},
+    {"sol_last_line_2_values.sol", true, good_mesh_head + "SolAtVertices\n4\n1 1\n1\n1\n1\n1 2\nEnd\n", 9,
+     "found the number '2' where a keyword was expected"},
+    // Empty files, binary content whatever the name, swapped files, degenerate elements.
+    {"empty.mesh", false, "", 0, "the file is empty"},
+    {"empty.sol", true, "", 0, "the file is empty"},
+    {"blank.mesh", false, " \n\n\t\n", 0, "the file holds only white space"},
+    {"binary.mesh", false, std::string("\x01\x00\x00\x00\x02\x00\x00\x00\x03\xff", 10), 0,
+     "binary content (byte 0 is 1)"},
+    {"binary_late.sol", true, good_mesh_head + "SolAtVertices\n4\n1 1\n1\n1\x07\n", 0, "binary content (byte 58 is 7)"},
+    {"a_sol_as_mesh.mesh", false, good_mesh_head + "SolAtVertices\n4\n1 1\n1\n1\n1\n1\nEnd\n", 3,
+     "this is a solution (.sol) file; is it given in place of the mesh"},
+    {"a_mesh_as_sol.sol", true, good_mesh_head + square_vertices + "End\n", 3,
+     "this is a mesh (.mesh) file; is it given in place of the solution"},
+    {"repeated_vertex.mesh", false,
+     "MeshVersionFormatted 2\nDimension 3\nVertices\n4\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n"
+     "Tetrahedra\n2\n1 2 3 4 0\n1 2 3 2 0\nEnd\n", 12, "vertex 2 appears twice in Tetrahedra entry 2 of 2"},
+    {"repeated_vertex_triangle.mesh", false, good_mesh_head + square_vertices + "Triangles\n1\n1 3 3 0\nEnd\n",
+     11, "vertex 3 appears twice in Triangles entry 1 of 1"},
   };
   const std::string mesh_file = write_text("good_square.mesh", good_mesh_head + square_vertices + "End\n");
   MIO::Medit_mesh square;
@@ -237,17 +343,34 @@ TEST_CASE("malformed files: the right error, the right line, nothing filled")
     } catch(const MIO::Medit_parse_error& e) {
       thrown = true;
       const bool right = e.line() == b.line && e.message().find(b.message_part) != std::string::npos &&
-                         e.file_name() == path && std::string(e.what()).find(path + ":" + std::to_string(b.line) + ": ") == 0;
+                         e.file_name() == path &&
+                         std::string(e.what()).find(path + (b.line ? ":" + std::to_string(b.line) : "") + ": ") == 0;
       if(!right)
         std::cerr << b.name << ": got \"" << e.what() << "\", expected line " << b.line << " and \""
                   << b.message_part << "\"\n";
       CHECK(right);
+      // The message quotes no raw byte of a binary file: printable ASCII only.
+      const std::string what = e.what();
+      CHECK(std::all_of(what.begin(), what.end(), [](char c) { return c >= 0x20 && c < 0x7f; }));
     }
     if(!thrown)
       std::cerr << b.name << ": nothing thrown\n";
     CHECK(thrown);
     CHECK(mesh_sentinel == mesh_before);
     CHECK(sol_sentinel == sol_before);
+  }
+
+  // A 3D tensor line with 5 values, read without a mesh: reported at that line.
+  const std::string five = write_text("sol_tensor_5_values.sol",
+                                      "MeshVersionFormatted 2\nDimension 3\nSolAtVertices\n3\n1 3\n1 0 1 0 0 1\n"
+                                      "1 0 1 0 0\n1 0 1 0 0 1\nEnd\n");
+  MIO::Medit_sol five_sol;
+  try {
+    MIO::read_medit_sol(five, five_sol);
+    CHECK(false);
+  } catch(const MIO::Medit_parse_error& e) {
+    CHECK(std::string(e.what()) == five + ":7: this line holds 5 values, a tensor of 6 components is expected "
+                                          "(vertex 2 of 3): one vertex per line");
   }
 
   // The file level errors, line 0; Medit_parse_error is an Invalid_input_error.
@@ -284,6 +407,12 @@ TEST_CASE("a failed write leaves the existing file untouched")
   // The VTU writer likewise.
   const std::string vtu = output_path("keep_me.vtu");
   MIO::write_vtu(vtu, square, std::vector<double>(9, 1.));
+  Expected_vtu expected;
+  expected.points = 9;
+  expected.cell_types.assign(8, 5); // the triangles only; not the square's edges
+  expected.point_data = {{"size", {1, std::vector<double>(9, 1.)}}};
+  expected.cell_data = {{"reference", {1, {10, 10, 10, 10, 20, 20, 20, 20}}}};
+  write_expected(vtu, expected);
   const std::string vtu_before = file_text(vtu);
   CHECK_THROWS(MIO::write_vtu(vtu, square, std::vector<double>(8, 1.)), std::invalid_argument);
   CHECK(file_text(vtu) == vtu_before);
@@ -334,7 +463,7 @@ TEST_CASE("grading a read mesh equals grading the same data in memory")
   CHECK(r.number_of_vertices == 9 && r.number_of_edges == 16 && r.modified_vertices > 0);
 }
 
-TEST_CASE("vtu: cells, point data and edge data")
+TEST_CASE("vtu: the mesh's cells with point data; the edges with their values in a file of their own")
 {
   MIO::Medit_mesh cube;
   MIO::read_medit_mesh(data_dir + "/cube.mesh", cube);
@@ -343,24 +472,107 @@ TEST_CASE("vtu: cells, point data and edge data")
   const std::vector<Eigen::Matrix3d> M = MIO::metrics_from_sol<3>(sol);
   const auto edges = MIO::unique_edges(cube);
   const std::vector<double> g = medit_measures::edge_gammas(cube, edges, M);
-  const std::vector<unsigned char> modified(8, 1);
+  const std::vector<unsigned char> modified = {1, 0, 1, 1, 0, 0, 1, 0};
   MIO::Vtu_fields f;
   f.modified = &modified;
-  f.edges = &edges;
-  f.gamma_before = &g;
   const std::string path = output_path("cube.vtu");
   MIO::write_vtu(path, cube, M, f);
   const std::string t = file_text(path);
-  CHECK(t.find("NumberOfPoints=\"8\" NumberOfCells=\"25\"") != std::string::npos); // 6 tets + 19 edges
-  CHECK(t.find("Name=\"metric\" NumberOfComponents=\"9\"") != std::string::npos);
-  CHECK(t.find("Name=\"aspect_ratio\"") != std::string::npos);
-  CHECK(t.find("Name=\"modified\"") != std::string::npos);
-  CHECK(t.find("Name=\"gamma_before\"") != std::string::npos);
-  CHECK(t.find("Name=\"gamma_after\"") == std::string::npos);
-  // Vertex 1: M = diag(1e4, 1, 1): size 0.01, aspect ratio 100, written first.
-  CHECK(t.find("Name=\"size\" NumberOfComponents=\"1\" format=\"ascii\">\n0.01") != std::string::npos ||
-        t.find("Name=\"size\" NumberOfComponents=\"1\" format=\"ascii\">\n0.0099999") != std::string::npos);
-  CHECK(t.find("format=\"ascii\">\n10000 0 0 0 1 0 0 0 1\n") != std::string::npos);
+  CHECK(t.find("NumberOfPoints=\"8\" NumberOfCells=\"6\"") != std::string::npos); // the 6 tetrahedra only
+  CHECK(t.find("Name=\"gamma") == std::string::npos);
+  Expected_vtu e;
+  e.points = 8;
+  e.cell_types.assign(6, 10);
+  add_metric_point_data<3>(e, M);
+  e.point_data.push_back({"modified", {1, as_doubles(modified)}});
+  std::vector<double> references;
+  for(const auto& tet : cube.tetrahedra)
+    references.push_back(double(tet.reference));
+  e.cell_data = {{"reference", {1, references}}};
+  write_expected(path, e);
+
+  // The edges, with two arrays of their own.
+  std::vector<double> g2(g.size());
+  for(std::size_t i = 0; i < g.size(); ++i)
+    g2[i] = 1 + double(i) / 8;
+  const std::string edge_path = output_path("cube_edges.vtu");
+  MIO::write_edge_vtu(edge_path, cube, edges, {{"gamma_before", g}, {"gamma_after", g2}});
+  CHECK(file_text(edge_path).find("NumberOfPoints=\"8\" NumberOfCells=\"19\"") != std::string::npos);
+  Expected_vtu ee;
+  ee.points = 8;
+  ee.cell_types.assign(19, 3);
+  ee.cell_data = {{"gamma_before", {1, g}}, {"gamma_after", {1, g2}}};
+  write_expected(edge_path, ee);
+  CHECK_THROWS(MIO::write_edge_vtu(output_path("short.vtu"), cube, edges, {{"x", {1., 2.}}}), std::invalid_argument);
+
+  // 2D: the triangles, the tensors padded to 3x3, z = 0.
+  MIO::Medit_mesh square;
+  MIO::read_medit_mesh(data_dir + "/square.mesh", square);
+  MIO::read_medit_sol(data_dir + "/square_metric.sol", square, sol);
+  const std::vector<Eigen::Matrix2d> M2 = MIO::metrics_from_sol<2>(sol);
+  const std::string path2 = output_path("square_metric.vtu");
+  MIO::write_vtu(path2, square, M2);
+  Expected_vtu e2;
+  e2.points = 9;
+  e2.cell_types.assign(8, 5);
+  add_metric_point_data<2>(e2, M2);
+  e2.cell_data = {{"reference", {1, {10, 10, 10, 10, 20, 20, 20, 20}}}};
+  write_expected(path2, e2);
+
+  // A mesh of edges only: its edges are its cells.
+  MIO::Medit_mesh wire;
+  wire.dimension = 2;
+  wire.points = {{0., 0., 0.}, {1., 0., 0.}, {1., 1., 0.}};
+  wire.edges.resize(2);
+  wire.edges[0].vertices = {0, 1};
+  wire.edges[1].vertices = {1, 2};
+  wire.edges[1].reference = 4;
+  const std::string path3 = output_path("wire.vtu");
+  MIO::write_vtu(path3, wire, std::vector<double>{0.5, 0.25, 0.125});
+  Expected_vtu e3;
+  e3.points = 3;
+  e3.cell_types = {3, 3};
+  e3.point_data = {{"size", {1, {0.5, 0.25, 0.125}}}};
+  e3.cell_data = {{"reference", {1, {0, 4}}}};
+  write_expected(path3, e3);
+}
+
+TEST_CASE("measures the tool reports: what each law bounds, before and after grading")
+{
+  MIO::Medit_mesh cube;
+  MIO::read_medit_mesh(data_dir + "/cube.mesh", cube);
+  MIO::Medit_sol sol;
+  MIO::read_medit_sol(data_dir + "/cube_metric.sol", cube, sol);
+  const std::vector<Eigen::Matrix3d> input = MIO::metrics_from_sol<3>(sol);
+  const auto edges = MIO::unique_edges(cube);
+  typedef MG::Eigen_metric_kernel<double, 3> K;
+  const double gamma0 = 1.5, tau = 1e-6;
+  auto check_law = [&](const auto& law, const char* name) {
+    std::vector<Eigen::Matrix3d> M = input;
+    const auto r = MG::grade_metric_field(cube, boost::make_iterator_property_map(M.begin(), boost::identity_property_map()),
+                                          MG::parameters::gradation_ratio(gamma0).gradation_law(law));
+    const std::vector<double> before = medit_measures::law_gammas<3>(cube, edges, input, law, tau, gamma0);
+    const std::vector<double> after = medit_measures::law_gammas<3>(cube, edges, M, law, tau, gamma0);
+    const bool ok = r.converged && medit_measures::count_above(before, gamma0 * (1 + 1e-9)) > 0 &&
+                    medit_measures::count_above(after, gamma0 * (1 + 1e-9)) == 0;
+    if(!ok)
+      std::cerr << name << ": largest before " << medit_measures::largest(before) << ", after "
+                << medit_measures::largest(after) << "\n";
+    CHECK(ok);
+  };
+  check_law(MG::Seed_gradation_law<K>(), "seed");
+  check_law(MG::Isotropic_gradation_law<K>(), "isotropic");
+  check_law(MG::Physical_space_gradation_law<K>(), "physical");
+  check_law(MG::Metric_space_gradation_law<K>(), "metric");
+  check_law(MG::Mixed_space_gradation_law<K>(0.125), "mixed");
+
+  // The seed measure on two edges worked by hand: two isotropic ends (the scalar gamma),
+  // and two diagonal ends of the same axes (the largest of the per-axis gammas).
+  const Eigen::Matrix3d A = Eigen::Matrix3d::Identity() / (0.5 * 0.5), B = Eigen::Matrix3d::Identity() / (0.2 * 0.2);
+  CHECK(std::abs(medit_measures::seed_log_gamma<3>(A, B, true, 2., tau) - 0.3 / 2) < 1e-15);
+  const Eigen::Matrix3d P = Eigen::Vector3d(1 / 0.01, 1 / 0.25, 1 / 0.04).asDiagonal(); // sizes 0.1, 0.5, 0.2
+  const Eigen::Matrix3d Q = Eigen::Vector3d(1 / 0.09, 1 / 0.16, 1 / 0.01).asDiagonal(); // sizes 0.3, 0.4, 0.1
+  CHECK(std::abs(medit_measures::seed_log_gamma<3>(P, Q, true, 0.5, tau) - 0.2 / 0.5) < 1e-14);
 }
 
 #ifdef MESH_GRADATION_TOOL
@@ -383,15 +595,26 @@ TEST_CASE("tool: size field, outputs equal the library's result")
   CHECK(MIO::sizes_from_sol(output) == h);
   const auto gammas = medit_measures::edge_gammas(square, MIO::unique_edges(square), h);
   CHECK(medit_measures::largest(gammas) <= 1.5 * (1 + 1e-12));
-  CHECK(file_text(vtu).find("Name=\"gamma_after\"") != std::string::npos);
+  Expected_vtu e;
+  e.points = 9;
+  e.cell_types.assign(8, 5);
+  std::vector<double> before = MIO::sizes_from_sol(input);
+  std::vector<double> flags;
+  for(std::size_t v = 0; v < h.size(); ++v)
+    flags.push_back(double(h[v] != before[v]));
+  e.point_data = {{"size", {1, h}}, {"modified", {1, flags}}};
+  e.cell_data = {{"reference", {1, {10, 10, 10, 10, 20, 20, 20, 20}}}};
+  write_expected(vtu, e);
+  CHECK(!std::filesystem::exists(out + ".incomplete") && !std::filesystem::exists(vtu + ".incomplete"));
 }
 
 TEST_CASE("tool: tensor field with a chosen law equals the library's result")
 {
   const std::string out = output_path("tool_cube.sol");
   std::string err;
+  const std::string edge_vtu = output_path("tool_cube_edges.vtu");
   CHECK(run_tool("\"" + data_dir + "/cube.mesh\" \"" + data_dir + "/cube_metric.sol\" --law metric -g 2 " +
-                   "--never-coarser off -o \"" + out + "\"", err) == 0);
+                   "--never-coarser off -o \"" + out + "\" --edge-vtu \"" + edge_vtu + "\"", err) == 0);
   MIO::Medit_mesh cube;
   MIO::read_medit_mesh(data_dir + "/cube.mesh", cube);
   MIO::Medit_sol input, output;
@@ -403,13 +626,48 @@ TEST_CASE("tool: tensor field with a chosen law equals the library's result")
                          MG::parameters::gradation_ratio(2.).gradation_law(MG::Metric_space_gradation_law<K>())
                            .never_coarser(false));
   CHECK(MIO::metrics_from_sol<3>(output) == M);
+  // The edge file: the law's measure and the edge-direction measure, before and after.
+  const auto edges = MIO::unique_edges(cube);
+  const std::vector<Eigen::Matrix3d> M0 = MIO::metrics_from_sol<3>(input);
+  const MG::Metric_space_gradation_law<K> law;
+  Expected_vtu e;
+  e.points = 8;
+  e.cell_types.assign(edges.size(), 3);
+  e.cell_data = {{"law_gamma_before", {1, medit_measures::law_gammas<3>(cube, edges, M0, law, 1e-6, 2.)}},
+                 {"law_gamma_after", {1, medit_measures::law_gammas<3>(cube, edges, M, law, 1e-6, 2.)}},
+                 {"edge_direction_gamma_before", {1, medit_measures::edge_gammas(cube, edges, M0)}},
+                 {"edge_direction_gamma_after", {1, medit_measures::edge_gammas(cube, edges, M)}}};
+  write_expected(edge_vtu, e);
+}
+
+TEST_CASE("tool: the report gives, per law, the measure it bounds and the edge-direction measure")
+{
+  const std::string files = "\"" + data_dir + "/cube.mesh\" \"" + data_dir + "/cube_metric.sol\" --report-only -g 1.5 ";
+  std::string err, out;
+  for(const char* law : {"seed", "isotropic", "physical", "metric", "mixed"}) {
+    CHECK(run_tool(files + "--law " + law, err, &out) == 0);
+    const auto bounded = reported_largest(out, "gamma the law bounds");
+    const auto along = reported_largest(out, "gamma along the edge");
+    const bool ok = bounded.first > 1.5 && bounded.second == 1.5 && along.first > 1.5 && along.second >= 1;
+    if(!ok)
+      std::cerr << law << ":\n" << out;
+    CHECK(ok);
+    CHECK(out.find("edges above 1.5: ") != std::string::npos);
+  }
+  // The seed law leaves the edge-direction measure above gamma0 on this field: both lines are needed.
+  CHECK(run_tool(files + "--law seed", err, &out) == 0);
+  CHECK(reported_largest(out, "gamma along the edge").second > 1.6);
+  CHECK(out.find("this law does not bound it") != std::string::npos);
+  // Sizes: one measure, bounded.
+  CHECK(run_tool("\"" + data_dir + "/square.mesh\" \"" + data_dir + "/square_size.sol\" --report-only", err, &out) == 0);
+  CHECK(reported_largest(out, "gamma (bounded)").second == 1.5);
 }
 
 TEST_CASE("tool: bad input, refused overwrite, usage errors")
 {
   std::string err;
   // Bad file: exit 1, one line naming the file and the line.
-  CHECK(run_tool("\"" + data_dir + "/square.mesh\" \"" + data_dir + "/square_not_positive.sol\"", err) == 1);
+  CHECK(run_tool("\"" + data_dir + "/square.mesh\" \"" + data_dir + "/square_not_positive.sol\" --report-only", err) == 1);
   CHECK(err.find("square_not_positive.sol:9: ") != std::string::npos);
   CHECK(std::count(err.begin(), err.end(), '\n') == 1);
   // Output = input: refused, the input untouched.
@@ -423,12 +681,73 @@ TEST_CASE("tool: bad input, refused overwrite, usage errors")
   CHECK(run_tool("\"" + data_dir + "/square.mesh\" \"" + copy + "\" -o \"" + copy + "\" --overwrite -q", err) == 0);
   CHECK(file_text(copy) != before);
   // Usage errors: exit 2.
-  CHECK(run_tool("--law nonsense a.mesh b.sol", err) == 2);
+  CHECK(run_tool("--law nonsense a.mesh b.sol -o x.sol", err) == 2);
   CHECK(run_tool("only_one_file.mesh", err) == 2);
-  CHECK(run_tool("\"" + data_dir + "/square.mesh\" \"" + data_dir + "/square_size.sol\" --law physical", err) == 2);
-  // A bad gradation ratio: the library's Invalid_input_error, exit 1.
-  CHECK(run_tool("\"" + data_dir + "/square.mesh\" \"" + data_dir + "/square_size.sol\" -g 0.5", err) == 1);
-  CHECK(err.find("gradation_ratio") != std::string::npos);
+  CHECK(run_tool("\"" + data_dir + "/square.mesh\" \"" + data_dir + "/square_size.sol\" --law physical -o x.sol", err) == 2);
+  CHECK(err.find("apply to tensor fields") != std::string::npos);
+  // Option values: checked before any file is read (the files here do not exist), exit 2,
+  // one line naming the option.
+  const std::string missing = "\"" + output_path("missing.mesh") + "\" \"" + output_path("missing.sol") + "\" -o x.sol ";
+  const std::pair<const char*, const char*> bad_values[] = {
+    {"-g 0.5", "mesh_gradation: -g must be a number > 1, got 0.5\n"},
+    {"--gradation-ratio 1", "mesh_gradation: --gradation-ratio must be a number > 1, got 1\n"},
+    {"-g abc", "mesh_gradation: -g must be a number > 1, got 'abc'\n"},
+    {"-g nan", "mesh_gradation: -g must be a number > 1, got 'nan'\n"},
+    {"--isotropy-tolerance 1", "mesh_gradation: --isotropy-tolerance must be a number in [1e-12, 1e-5], got 1\n"},
+    {"--mixed-weight 7", "mesh_gradation: --mixed-weight must be a number in [0, 1], got 7\n"},
+    {"--maximum-edge-visits 2.5", "mesh_gradation: --maximum-edge-visits must be an integer >= 1, got 2.5\n"},
+    {"--never-coarser yes", "mesh_gradation: --never-coarser must be on or off, got 'yes'\n"},
+    {"--law nonsense", "mesh_gradation: --law must be seed, isotropic, physical, metric or mixed, got 'nonsense'\n"},
+    {"--bogus", "mesh_gradation: unknown option '--bogus' (see --help)\n"},
+  };
+  for(const auto& [arguments, message] : bad_values) {
+    const int status = run_tool(missing + arguments, err);
+    if(status != 2 || err != message)
+      std::cerr << arguments << ": exit " << status << ", \"" << err << "\"\n";
+    CHECK(status == 2 && err == message);
+  }
+  // No output: an error, not a silent run.
+  const std::string square = "\"" + data_dir + "/square.mesh\" \"" + data_dir + "/square_size.sol\" ";
+  CHECK(run_tool(square, err) == 2);
+  CHECK(err.find("nothing to write") != std::string::npos && err.find("--report-only") != std::string::npos);
+  CHECK(run_tool(square + "--report-only", err) == 0);
+}
+
+TEST_CASE("tool: all outputs or none; the visit cap; binary, empty and swapped files")
+{
+  std::string err;
+  const std::string square = "\"" + data_dir + "/square.mesh\" \"" + data_dir + "/square_size.sol\" ";
+  // An output that cannot be written: refused before reading, and the other output not written.
+  const std::string out = output_path("all_or_none.sol");
+  std::filesystem::remove(out);
+  CHECK(run_tool(square + "-o \"" + out + "\" --vtu \"" + output_path("no/such/dir/x.vtu") + "\"", err) == 2);
+  CHECK(err.find("cannot write the output " + output_path("no/such/dir/x.vtu")) != std::string::npos);
+  CHECK(!std::filesystem::exists(out) && !std::filesystem::exists(out + ".incomplete"));
+  CHECK(run_tool(square + "-o \"" + out + "\" --vtu \"" + out + "\"", err) == 2);
+  CHECK(err.find("two outputs name the same file") != std::string::npos);
+  CHECK(run_tool(square + "-o \"" + output_path("") + "\"", err) == 2);
+  CHECK(err.find("it is a directory") != std::string::npos);
+  CHECK(!std::filesystem::exists(out));
+
+  // The visit cap: a warning on standard error, exit 3, the outputs written.
+  const std::string capped = output_path("capped.sol");
+  std::filesystem::remove(capped);
+  CHECK(run_tool("\"" + data_dir + "/cube.mesh\" \"" + data_dir + "/cube_metric.sol\" --maximum-edge-visits 3 -o \"" +
+                   capped + "\"", err) == 3);
+  CHECK(err.find("warning: the visit cap (3 edge visits") != std::string::npos);
+  CHECK(std::filesystem::exists(capped));
+
+  // Files: binary content whatever the name, empty, swapped (exit 1, one line).
+  const std::string binary = write_text("binary_named.mesh", std::string("\x01\x00\x00\x00\x02\x00\x00\x00", 8));
+  CHECK(run_tool("\"" + binary + "\" \"" + data_dir + "/square_size.sol\" --report-only", err) == 1);
+  CHECK(err == "mesh_gradation: " + binary + ": binary content (byte 0 is 1): only ASCII Medit files are read "
+               "(a binary .meshb / .solb?)\n");
+  const std::string empty = write_text("empty_tool.sol", "");
+  CHECK(run_tool("\"" + data_dir + "/square.mesh\" \"" + empty + "\" --report-only", err) == 1);
+  CHECK(err == "mesh_gradation: " + empty + ": the file is empty\n");
+  CHECK(run_tool("\"" + data_dir + "/square_size.sol\" \"" + data_dir + "/square.mesh\" --report-only", err) == 1);
+  CHECK(err.find("square_size.sol:3: SolAtVertices in a .mesh file: this is a solution (.sol) file") != std::string::npos);
+  CHECK(std::count(err.begin(), err.end(), '\n') == 1);
 }
 #endif
 

@@ -10,21 +10,20 @@
 // cell); neither takes an arbitrary cell list nor writes point data, let alone
 // a 9-component tensor. So this file writes the format itself.
 //
-// What is written:
-//  - the points (always 3 coordinates; z = 0 in 2D);
-//  - the cells: tetrahedra (VTK_TETRA), triangles (VTK_TRIANGLE), the mesh's
-//    edges (VTK_LINE), then, if `Vtu_fields::edges` is given, those edges as
-//    VTK_LINE cells too (typically the gradation graph's edges);
-//  - cell data "reference" (the Medit label; 0 for the added edges) and, with
-//    added edges, "graph_edge" (UInt8, 1 on them) and "gamma_before" /
-//    "gamma_after" (given per added edge; 0 on the other cells, since gamma >= 1
-//    on an edge: not NaN, which VTK's ASCII reader may refuse);
-//  - point data "size": the size, or for a tensor its smallest directional
-//    size 1/sqrt(lambda_max); for tensors "metric" (9 components, row-major;
-//    a 2D tensor is padded to 3x3 with 1 on the z diagonal, so that ParaView's
-//    tensor glyphs stay flat discs of the right shape) and "aspect_ratio"
-//    sqrt(lambda_max / lambda_min); "modified" (UInt8) if given.
-// Like the Medit writers, it writes a temporary file and renames it.
+// Two kinds of file, so that each array's colour range in ParaView is its own:
+//  - write_vtu(): the mesh's cells of its highest dimension only (tetrahedra,
+//    else triangles, else edges: a Medit file's boundary triangles and ridge
+//    edges are not repeated inside a volume), cell data "reference" (the Medit
+//    label), and point data "size": the size, or for a tensor its smallest
+//    directional size 1/sqrt(lambda_max); for tensors "metric" (9 components,
+//    row-major; a 2D tensor is padded to 3x3 with 1 on the z diagonal, so that
+//    ParaView's tensor glyphs stay flat discs of the right shape) and
+//    "aspect_ratio" sqrt(lambda_max / lambda_min); "modified" (UInt8) if given;
+//  - write_edge_vtu(): the given edges as line cells (VTK_LINE) on the mesh's
+//    points, with one Float64 cell array per named per-edge quantity (for
+//    instance gamma before and after a gradation).
+// Points always have 3 coordinates (z = 0 in 2D). Like the Medit writers, both
+// write a temporary file and rename it.
 
 #ifndef CGAL_MESH_GRADATION_IO_WRITE_VTU_H
 #define CGAL_MESH_GRADATION_IO_WRITE_VTU_H
@@ -49,10 +48,15 @@ namespace IO {
 /// Optional arrays of `write_vtu()`; null pointers are not written.
 struct Vtu_fields
 {
-  const std::vector<unsigned char>* modified = nullptr;          ///< per vertex, 0 or 1
-  const std::vector<std::array<std::size_t, 2> >* edges = nullptr; ///< extra VTK_LINE cells
-  const std::vector<double>* gamma_before = nullptr;             ///< per entry of `edges`
-  const std::vector<double>* gamma_after = nullptr;              ///< per entry of `edges`
+  const std::vector<unsigned char>* modified = nullptr; ///< per vertex, 0 or 1
+};
+
+/// \ingroup PkgMeshGradationIO
+/// A named per-edge array of `write_edge_vtu()`: one value per edge, in the edges' order.
+struct Vtu_edge_array
+{
+  std::string name;           ///< the array's name in ParaView
+  std::vector<double> values; ///< one value per edge
 };
 
 namespace internal {
@@ -82,64 +86,84 @@ inline void append_data_array(std::string& out, const char* type, const char* na
   out += "        </DataArray>\n";
 }
 
+inline void append_header(std::string& out, std::size_t points, std::size_t cells)
+{
+  out += "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+         "  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"";
+  append_integer(out, (long long)(points));
+  out += "\" NumberOfCells=\"";
+  append_integer(out, (long long)(cells));
+  out += "\">\n";
+}
+
+inline void append_points(std::string& out, const Medit_mesh& mesh)
+{
+  std::vector<double> xyz;
+  xyz.reserve(3 * mesh.points.size());
+  for(const auto& p : mesh.points)
+    xyz.insert(xyz.end(), {p[0], p[1], mesh.dimension == 2 ? 0. : p[2]});
+  out += "      <Points>\n";
+  append_data_array(out, "Float64", "Points", 3, xyz);
+  out += "      </Points>\n";
+}
+
+// Cells of `n` vertices each, of VTK type `vtk_type`.
+struct Vtu_cells
+{
+  std::vector<double> connectivity, offsets, types; // written as integers
+  std::vector<double> reference;
+
+  void add(const std::size_t* v, std::size_t n, int vtk_type, long ref, std::size_t number_of_points)
+  {
+    for(std::size_t k = 0; k < n; ++k) {
+      if(v[k] >= number_of_points)
+        throw std::invalid_argument("write_vtu: a cell vertex is out of range");
+      connectivity.push_back(double(v[k]));
+    }
+    offsets.push_back(double(connectivity.size()));
+    types.push_back(vtk_type);
+    reference.push_back(double(ref));
+  }
+
+  void append(std::string& out) const
+  {
+    out += "      <Cells>\n";
+    append_data_array(out, "Int64", "connectivity", 1, connectivity);
+    append_data_array(out, "Int64", "offsets", 1, offsets);
+    append_data_array(out, "UInt8", "types", 1, types);
+    out += "      </Cells>\n";
+  }
+};
+
+inline const char* const vtu_footer = "    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+
 inline void write_vtu(const std::string& file_name, const Medit_mesh& mesh, const Vtu_point_arrays& point_arrays,
                       const Vtu_fields& fields)
 {
   const std::size_t nv = mesh.points.size();
-  auto check = [](bool ok, const char* what) {
-    if(!ok)
-      throw std::invalid_argument(std::string("write_vtu: ") + what);
-  };
-  check(point_arrays.size.size() == nv, "the field must have one value per vertex");
-  check(!fields.modified || fields.modified->size() == nv, "modified must have one flag per vertex");
-  const std::size_t n_extra = fields.edges ? fields.edges->size() : 0;
-  check(!fields.gamma_before || (fields.edges && fields.gamma_before->size() == n_extra),
-        "gamma_before needs edges and one value per edge");
-  check(!fields.gamma_after || (fields.edges && fields.gamma_after->size() == n_extra),
-        "gamma_after needs edges and one value per edge");
+  if(point_arrays.size.size() != nv)
+    throw std::invalid_argument("write_vtu: the field must have one value per vertex");
+  if(fields.modified && fields.modified->size() != nv)
+    throw std::invalid_argument("write_vtu: modified must have one flag per vertex");
 
-  // Cells in a fixed order: tetrahedra, triangles, mesh edges, extra edges.
-  std::vector<long long> connectivity, offsets, types;
-  std::vector<double> reference;
-  auto add_cell = [&](const std::size_t* v, std::size_t n, int vtk_type, long ref) {
-    for(std::size_t k = 0; k < n; ++k) {
-      check(v[k] < nv, "a cell vertex is out of range");
-      connectivity.push_back((long long)(v[k]));
-    }
-    offsets.push_back((long long)(connectivity.size()));
-    types.push_back(vtk_type);
-    reference.push_back(double(ref));
-  };
-  for(const auto& t : mesh.tetrahedra)
-    add_cell(t.vertices.data(), 4, 10, t.reference);
-  for(const auto& t : mesh.triangles)
-    add_cell(t.vertices.data(), 3, 5, t.reference);
-  for(const auto& e : mesh.edges)
-    add_cell(e.vertices.data(), 2, 3, e.reference);
-  const std::size_t n_mesh_cells = types.size();
-  if(fields.edges)
-    for(const auto& e : *fields.edges)
-      add_cell(e.data(), 2, 3, 0);
+  // The cells of the highest dimension only.
+  Vtu_cells cells;
+  if(!mesh.tetrahedra.empty())
+    for(const auto& t : mesh.tetrahedra)
+      cells.add(t.vertices.data(), 4, 10, t.reference, nv); // VTK_TETRA
+  else if(!mesh.triangles.empty())
+    for(const auto& t : mesh.triangles)
+      cells.add(t.vertices.data(), 3, 5, t.reference, nv); // VTK_TRIANGLE
+  else
+    for(const auto& e : mesh.edges)
+      cells.add(e.vertices.data(), 2, 3, e.reference, nv); // VTK_LINE
 
   std::string out;
-  out.reserve(100 * nv + 40 * types.size() + 1024);
-  out += "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-         "  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"";
-  append_integer(out, (long long)(nv));
-  out += "\" NumberOfCells=\"";
-  append_integer(out, (long long)(types.size()));
-  out += "\">\n      <Points>\n";
-  std::vector<double> xyz;
-  xyz.reserve(3 * nv);
-  for(const auto& p : mesh.points)
-    xyz.insert(xyz.end(), {p[0], p[1], mesh.dimension == 2 ? 0. : p[2]});
-  append_data_array(out, "Float64", "Points", 3, xyz);
-  out += "      </Points>\n      <Cells>\n";
-  auto as_doubles = [](const std::vector<long long>& v) { return std::vector<double>(v.begin(), v.end()); };
-  append_data_array(out, "Int64", "connectivity", 1, as_doubles(connectivity));
-  append_data_array(out, "Int64", "offsets", 1, as_doubles(offsets));
-  append_data_array(out, "UInt8", "types", 1, as_doubles(types));
-  out += "      </Cells>\n      <PointData Scalars=\"size\">\n";
+  out.reserve(100 * nv + 40 * cells.types.size() + 1024);
+  append_header(out, nv, cells.types.size());
+  append_points(out, mesh);
+  cells.append(out);
+  out += "      <PointData Scalars=\"size\">\n";
   append_data_array(out, "Float64", "size", 1, point_arrays.size);
   if(!point_arrays.metric9.empty()) {
     append_data_array(out, "Float64", "metric", 9, point_arrays.metric9);
@@ -148,22 +172,9 @@ inline void write_vtu(const std::string& file_name, const Medit_mesh& mesh, cons
   if(fields.modified)
     append_data_array(out, "UInt8", "modified", 1, std::vector<double>(fields.modified->begin(), fields.modified->end()));
   out += "      </PointData>\n      <CellData Scalars=\"reference\">\n";
-  append_data_array(out, "Int64", "reference", 1, reference);
-  if(fields.edges) {
-    std::vector<double> flag(types.size(), 0.);
-    for(std::size_t i = n_mesh_cells; i < types.size(); ++i)
-      flag[i] = 1;
-    append_data_array(out, "UInt8", "graph_edge", 1, flag);
-    for(const auto& [name, gamma] : {std::make_pair("gamma_before", fields.gamma_before),
-                                     std::make_pair("gamma_after", fields.gamma_after)}) {
-      if(!gamma)
-        continue;
-      std::vector<double> per_cell(n_mesh_cells, 0.);
-      per_cell.insert(per_cell.end(), gamma->begin(), gamma->end());
-      append_data_array(out, "Float64", name, 1, per_cell);
-    }
-  }
-  out += "      </CellData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+  append_data_array(out, "Int64", "reference", 1, cells.reference);
+  out += "      </CellData>\n";
+  out += vtu_footer;
   write_file_atomically(file_name, out);
 }
 
@@ -171,11 +182,11 @@ inline void write_vtu(const std::string& file_name, const Medit_mesh& mesh, cons
 
 /// \ingroup PkgMeshGradationIO
 /// Writes `mesh` with a size field (one size per vertex) as an ASCII VTK XML
-/// unstructured grid (`.vtu`) for ParaView: the points (z = 0 in 2D); the
-/// tetrahedra, triangles and edges of the mesh, then the edges of `fields.edges` as
-/// line cells; cell data `reference` (the Medit label, 0 on the added edges) and, with
-/// added edges, `graph_edge`, `gamma_before` and `gamma_after` (0 on the other cells);
-/// point data `size` and, if given, `modified`. Written under a temporary name and renamed.
+/// unstructured grid (`.vtu`) for ParaView: the points (z = 0 in 2D); the mesh's cells of
+/// its highest dimension (its tetrahedra, else its triangles, else its edges) with cell
+/// data `reference` (the Medit label); point data `size` and, if given, `modified`.
+/// Per-edge values go to a separate file, `write_edge_vtu()`.
+/// Written under a temporary name and renamed.
 /// \throws std::invalid_argument for arrays of the wrong length, std::runtime_error
 ///         if the file cannot be written (an existing file is then unchanged).
 inline void write_vtu(const std::string& file_name, const Medit_mesh& mesh, const std::vector<double>& sizes,
@@ -215,6 +226,37 @@ void write_vtu(const std::string& file_name, const Medit_mesh& mesh,
         a.metric9.push_back(M3(i, j));
   }
   internal::write_vtu(file_name, mesh, a, fields);
+}
+
+/// \ingroup PkgMeshGradationIO
+/// Writes `edges` (pairs of vertex numbers of `mesh`, from 0) as the line cells of an
+/// ASCII `.vtu` file on the points of `mesh`, with one Float64 cell array per entry of
+/// `arrays` (one value per edge each), e.g. each edge's gamma before and after a
+/// gradation, which `mesh_gradation --edge-vtu` writes. Written under a temporary
+/// name and renamed.
+/// \throws std::invalid_argument for an array of the wrong length or a vertex out of
+///         range, std::runtime_error if the file cannot be written.
+inline void write_edge_vtu(const std::string& file_name, const Medit_mesh& mesh,
+                           const std::vector<std::array<std::size_t, 2> >& edges,
+                           const std::vector<Vtu_edge_array>& arrays)
+{
+  for(const Vtu_edge_array& a : arrays)
+    if(a.values.size() != edges.size())
+      throw std::invalid_argument("write_edge_vtu: the array " + a.name + " must have one value per edge");
+  internal::Vtu_cells cells;
+  for(const auto& e : edges)
+    cells.add(e.data(), 2, 3, 0, mesh.points.size());
+  std::string out;
+  out.reserve(60 * mesh.points.size() + (40 + 25 * arrays.size()) * edges.size() + 1024);
+  internal::append_header(out, mesh.points.size(), edges.size());
+  internal::append_points(out, mesh);
+  cells.append(out);
+  out += "      <CellData>\n";
+  for(const Vtu_edge_array& a : arrays)
+    internal::append_data_array(out, "Float64", a.name.c_str(), 1, a.values);
+  out += "      </CellData>\n";
+  out += internal::vtu_footer;
+  internal::write_file_atomically(file_name, out);
 }
 
 } // namespace IO
