@@ -12,6 +12,18 @@ endfunction()
 mesh_gradation_example(grade_size_field_2 1.5 20000)
 mesh_gradation_example(user_mesh_type)
 mesh_gradation_example(seed_example_1 20)
+if(BUILD_TESTING)
+  # Natural mistakes on the demo's command line: the usage line on standard error, exit 2.
+  set(bad_demo_arguments "abc" "0" "-5" "201" "30 --write-file" "30 30")
+  set(index 0)
+  foreach(arguments IN LISTS bad_demo_arguments)
+    math(EXPR index "${index} + 1")
+    add_test(NAME example_seed_example_1_bad_arguments_${index}
+             COMMAND sh -c "\"$0\" ${arguments} 2>&1 >/dev/null | grep -q '^Usage: seed_example_1' && { \"$0\" ${arguments} >/dev/null 2>&1; test $? -eq 2; }"
+                     $<TARGET_FILE:seed_example_1>)
+    set_tests_properties(example_seed_example_1_bad_arguments_${index} PROPERTIES LABELS example)
+  endforeach()
+endif()
 mesh_gradation_example(compare_gradation_laws)
 mesh_gradation_example(mesh_3_graded_sizing ${MESH_GRADATION_DATA_DIR}/elephant.off)
 mesh_gradation_example(draw_metric_ellipses ${CMAKE_CURRENT_BINARY_DIR}/fig)

@@ -476,8 +476,10 @@ const char* law_bound_text(const std::string& law)
 
 void print_measure(const char* label, const Measure& m, std::size_t edges, double gamma0)
 {
-  std::printf("  %-22s largest %.6g -> %.6g; edges above %g: %zu -> %zu of %zu\n", label, m.largest_before,
-              m.largest_after, gamma0, m.above_before, m.above_after, edges);
+  const double percent = edges > 0 ? 100. / double(edges) : 0.;
+  std::printf("  %-22s largest %.6g -> %.6g; edges above %g: %zu (%.3g %%) -> %zu (%.3g %%) of %zu\n", label,
+              m.largest_before, m.largest_after, gamma0, m.above_before, percent * double(m.above_before),
+              m.above_after, percent * double(m.above_after), edges);
 }
 
 void print_report(const Options& o, const MIO::Medit_mesh& mesh, const MIO::Medit_sol& sol, const Report& r,

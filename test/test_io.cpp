@@ -566,6 +566,43 @@ TEST_CASE("measures the tool reports: what each law bounds, before and after gra
   check_law(MG::Metric_space_gradation_law<K>(), "metric");
   check_law(MG::Mixed_space_gradation_law<K>(0.125), "mixed");
 
+  // A random field with every shape the seed law distinguishes (ellipsoids, spheroids
+  // with the axis largest or smallest, isotropic tensors, in random frames): after the
+  // seed law's grading, the measure rebuilt here is at most gamma0 on every edge, which
+  // fails if its pairing of directions differs from the law's.
+  {
+    const Cube_mesh grid(4);
+    MIO::Medit_mesh m = cube_as_medit(grid);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<Eigen::Matrix3d> field;
+    for(std::size_t v = 0; v < m.points.size(); ++v) {
+      const Eigen::Matrix3d R =
+        Eigen::Quaterniond(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5).normalized().toRotationMatrix();
+      Eigen::Vector3d h(0.02 + 0.5 * u(rng), 0.02 + 0.5 * u(rng), 0.02 + 0.5 * u(rng));
+      switch(v % 4) {
+        case 1: h[1] = h[0]; break;              // a spheroid
+        case 2: h[1] = h[2] = h[0]; break;       // isotropic
+        default: break;                          // an ellipsoid
+      }
+      field.push_back(R * h.cwiseInverse().cwiseAbs2().asDiagonal() * R.transpose());
+      field.back() = (field.back() + field.back().transpose()) / 2;
+    }
+    std::vector<Eigen::Matrix3d> graded = field;
+    const auto r = MG::grade_metric_field(m, boost::make_iterator_property_map(graded.begin(), boost::identity_property_map()),
+                                          MG::parameters::gradation_ratio(gamma0));
+    const auto grid_edges = MIO::unique_edges(m);
+    const std::vector<double> before = medit_measures::law_gammas<3>(m, grid_edges, field, MG::Seed_gradation_law<K>(), tau, gamma0);
+    const std::vector<double> after = medit_measures::law_gammas<3>(m, grid_edges, graded, MG::Seed_gradation_law<K>(), tau, gamma0);
+    const bool ok = r.converged && r.modified_vertices > 0 && medit_measures::count_above(before, gamma0 * (1 + 1e-9)) > 0 &&
+                    medit_measures::count_above(after, gamma0 * (1 + 1e-9)) == 0;
+    if(!ok)
+      std::cerr << "random field: largest before " << medit_measures::largest(before) << ", after "
+                << medit_measures::largest(after) << ", " << medit_measures::count_above(after, gamma0 * (1 + 1e-9))
+                << " edges above\n";
+    CHECK(ok);
+  }
+
   // The seed measure on two edges worked by hand: two isotropic ends (the scalar gamma),
   // and two diagonal ends of the same axes (the largest of the per-axis gammas).
   const Eigen::Matrix3d A = Eigen::Matrix3d::Identity() / (0.5 * 0.5), B = Eigen::Matrix3d::Identity() / (0.2 * 0.2);
