@@ -21,13 +21,16 @@
 // TangentAtVertices are skipped with their counts and kept verbatim in
 // `Medit_mesh::other_sections`. `#` starts a comment up to the end of the line.
 // The keyword End is required, so that a file cut at a section boundary is
-// reported as truncated. Binary `.meshb` / `.solb` files are refused.
+// reported as truncated. Binary `.meshb` / `.solb` files are refused, by name and,
+// whatever the name, by content. SolAtVertices holds one vertex per line.
 //
 // Errors: every fault of a file throws `Medit_parse_error` (file name, line):
-// missing file, truncated file, a count that does not match the entries, an
-// unknown keyword, a NaN or infinite number, a wrong dimension, a vertex index
-// out of range, a sol whose dimension or vertex count differs from its mesh's,
-// a size that is not > 0, a tensor that is not positive definite. The caller's
+// missing, empty or binary file, truncated file, a count that does not match the
+// entries, a SolAtVertices line with too few or too many values, an element
+// with a repeated vertex, a .sol given for a .mesh or the reverse, an unknown
+// keyword, a NaN or infinite number, a wrong dimension, a vertex index out of
+// range, a sol whose dimension or vertex count differs from its mesh's, a size
+// that is not > 0, a tensor that is not positive definite. The caller's
 // object is filled only on success (the file is read into a local first).
 // Writers write to a temporary file next to the target and rename it, so a
 // failure never leaves a partial file; they throw `std::runtime_error` when
