@@ -12,6 +12,18 @@ endfunction()
 mesh_gradation_example(grade_size_field_2 1.5 20000)
 mesh_gradation_example(user_mesh_type)
 mesh_gradation_example(seed_example_1 20)
+if(BUILD_TESTING)
+  # Natural mistakes on the demo's command line: the usage line on standard error, exit 2.
+  set(bad_demo_arguments "abc" "0" "-5" "201" "30 --write-file" "30 30")
+  set(index 0)
+  foreach(arguments IN LISTS bad_demo_arguments)
+    math(EXPR index "${index} + 1")
+    add_test(NAME example_seed_example_1_bad_arguments_${index}
+             COMMAND sh -c "\"$0\" ${arguments} 2>&1 >/dev/null | grep -q '^Usage: seed_example_1' && { \"$0\" ${arguments} >/dev/null 2>&1; test $? -eq 2; }"
+                     $<TARGET_FILE:seed_example_1>)
+    set_tests_properties(example_seed_example_1_bad_arguments_${index} PROPERTIES LABELS example)
+  endforeach()
+endif()
 mesh_gradation_example(compare_gradation_laws)
 mesh_gradation_example(mesh_3_graded_sizing ${MESH_GRADATION_DATA_DIR}/elephant.off)
 mesh_gradation_example(draw_metric_ellipses ${CMAKE_CURRENT_BINARY_DIR}/fig)
@@ -26,14 +38,14 @@ if(BUILD_TESTING)
   set_tests_properties(tool_help PROPERTIES PASS_REGULAR_EXPRESSION "Usage: mesh_gradation")
   set_property(GLOBAL APPEND PROPERTY MESH_GRADATION_RUN_EXAMPLES mesh_gradation_tool.cpp)
   add_test(NAME tool_report COMMAND mesh_gradation ${MESH_GRADATION_TEST_DATA}/cube.mesh
-                                    ${MESH_GRADATION_TEST_DATA}/cube_metric.sol --gradation-ratio 2)
+                                    ${MESH_GRADATION_TEST_DATA}/cube_metric.sol --gradation-ratio 2 --report-only)
   set_tests_properties(tool_report PROPERTIES PASS_REGULAR_EXPRESSION "modified vertices +[1-9]")
   # Bad input: non-zero exit and one line naming the file and the line.
   add_test(NAME tool_bad_input COMMAND mesh_gradation ${MESH_GRADATION_TEST_DATA}/square.mesh
-                                       ${MESH_GRADATION_TEST_DATA}/square_not_positive.sol)
+                                       ${MESH_GRADATION_TEST_DATA}/square_not_positive.sol --report-only)
   set_tests_properties(tool_bad_input PROPERTIES WILL_FAIL TRUE)
   add_test(NAME tool_bad_input_message COMMAND mesh_gradation ${MESH_GRADATION_TEST_DATA}/square.mesh
-                                               ${MESH_GRADATION_TEST_DATA}/square_not_positive.sol)
+                                               ${MESH_GRADATION_TEST_DATA}/square_not_positive.sol --report-only)
   set_tests_properties(tool_bad_input_message PROPERTIES
     PASS_REGULAR_EXPRESSION "square_not_positive.sol:9: the tensor of vertex 4 of 9 is not positive definite")
 endif()
