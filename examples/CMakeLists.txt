@@ -15,6 +15,8 @@ mesh_gradation_example(seed_example_1 20)
 mesh_gradation_example(compare_gradation_laws)
 mesh_gradation_example(mesh_3_graded_sizing ${MESH_GRADATION_DATA_DIR}/elephant.off)
 mesh_gradation_example(draw_metric_ellipses ${CMAKE_CURRENT_BINARY_DIR}/fig)
+add_executable(gmsh_background_field gmsh_background_field.cpp) # run by the test gmsh_pipeline (test/)
+target_link_libraries(gmsh_background_field PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
 
 # The command-line tool: grades a Medit .sol on its .mesh (mesh_gradation --help).
 add_executable(mesh_gradation mesh_gradation_tool.cpp)

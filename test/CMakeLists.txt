@@ -33,3 +33,12 @@ if(MESH_GRADATION_BUILD_EXAMPLES)
   add_dependencies(test_io mesh_gradation)
 endif()
 mesh_gradation_test(test_robustness)
+
+# gmsh as a client (examples/gmsh_background_field.cpp): skipped when gmsh is not installed.
+if(MESH_GRADATION_BUILD_EXAMPLES)
+  add_test(NAME gmsh_pipeline COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:gmsh_background_field>
+           -DGEO=${PROJECT_SOURCE_DIR}/examples/gmsh_layer.geo -DWORK=${CMAKE_CURRENT_BINARY_DIR}/gmsh_pipeline
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/gmsh_pipeline.cmake)
+  set_tests_properties(gmsh_pipeline PROPERTIES SKIP_RETURN_CODE 77 LABELS example)
+  set_property(GLOBAL APPEND PROPERTY MESH_GRADATION_RUN_EXAMPLES gmsh_background_field.cpp)
+endif()
