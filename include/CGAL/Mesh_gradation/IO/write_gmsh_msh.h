@@ -3,7 +3,7 @@
 //
 // A writer of gmsh's MSH 4.1 ASCII format for a `Medit_mesh` with a size field
 // on its vertices, so that gmsh takes a graded field as its background mesh
-// (`gmsh model.geo -2 -bgm sizes.msh`, or `Merge` and `Background Mesh View`).
+// (`gmsh model.geo -2 -bgm sizes.msh`).
 //
 // What is written: $MeshFormat 4.1; $Nodes, one block on the entity of the
 // mesh's dimension, tags 1 ... n in vertex order; $Elements, one block of
@@ -71,9 +71,10 @@ void append_gmsh_elements(std::string& out, const std::vector<Medit_element<N> >
 /// vertex order, z = 0 in 2D); the tetrahedra of the mesh if it has any, else its triangles
 /// (edges are not written); and the field as a `$NodeData` view named `view_name`.
 /// gmsh takes such a file as its background mesh, so that the field sets its element sizes:
-/// `gmsh model.geo -2 -bgm sizes.msh` (gmsh interpolates the view linearly in each element), or,
-/// in a `.geo` file, `Merge "sizes.msh"; Background Mesh View[0];`. Written under a temporary
-/// name and renamed.
+/// `gmsh model.geo -2 -bgm sizes.msh` (gmsh reads the file as a model of its own and
+/// interpolates the view linearly in its elements; a view merged into the model being meshed,
+/// with `Merge` in the `.geo` file, is refused by gmsh as a background mesh). Written under a
+/// temporary name and renamed.
 /// \throws std::invalid_argument if `sizes` is neither empty nor of one value per vertex, if a
 ///         size is not finite and positive (the message names the vertex), if the mesh has
 ///         neither triangles nor tetrahedra, if an element's vertex is out of range, or if
