@@ -19,9 +19,9 @@
 //
 // The histograms show the seed's directional gradation measure
 // gamma(v) = exp(|h_p(v) - h_q(v)| / L), h_M(v) = 1 / sqrt(v^T M v) (paper
-// eq. 1 and 2, ALGORITHM.md section 2), per edge, in two ways. The package
+// eq. 1 and 2; the manual, section MGDirectional), per edge, in two ways. The package
 // exposes no function for it, so it is computed here:
-//  - top: the measure the seed law bounds by gamma0 (ALGORITHM.md section 3,
+//  - top: the measure the seed law bounds by gamma0 (the manual, section MGSeedLaw,
 //    steps 1-5): exp(|h_l,k - h_f,k| / L), largest over the d pairs of
 //    directions it compares, the leader's principal directions with its own
 //    sizes, the follower's directions turned toward them by alpha with the
@@ -673,8 +673,8 @@ bool draw_histogram(const std::string& path, const std::string& title, const std
            "&gt; 3. The y axis is log(1 + number of edges).",
            12, "start", "normal", "#404040");
   svg.text(left, height - 16,
-           "&#947;: the seed's eq. 1 and 2 (ALGORITHM.md section 2), computed by this example "
-           "(examples/draw_metric_ellipses.cpp).",
+           "&#947;: the seed's eq. 1 and 2 (user manual, the measure along a direction), "
+           "computed by this example (examples/draw_metric_ellipses.cpp).",
            12, "start", "normal", "#404040");
   return svg.save(path);
 }

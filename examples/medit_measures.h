@@ -4,7 +4,7 @@
 // What the command-line tool reports of a field on a Medit mesh (shared with
 // test/test_io.cpp):
 //  - the gradation measure of an edge pq of length L, the seed paper's
-//    gamma = exp(|h_p - h_q| / L) (ALGORITHM.md section 2); for tensors h is the
+//    gamma = exp(|h_p - h_q| / L) (the manual, section MGMeasure); for tensors h is the
 //    directional size along the edge, h(u) = 1 / sqrt(u^T M u) with u the unit
 //    edge direction (as examples/compare_gradation_laws.cpp reads it);
 //  - the metric complexity, sum over vertices of sqrt(det M) times the vertex's

@@ -6,7 +6,7 @@
 //    unique), with every option, on the cube and on a randomly numbered
 //    Delaunay graph;
 //  - tensors: the same result on 1, 2 and 4 threads, bit for bit, and every
-//    ALGORITHM.md section 6 invariant met (the result may differ from the
+//    invariant of the manual, section MGInvariants, met (the result may differ from the
 //    serial one: the tensor fixed point depends on the order);
 //  - below one block (8192 vertices) the parallel run is the serial one;
 //  - the visit cap stops a parallel run too, deterministically;

@@ -5,8 +5,8 @@
 // bad-input case leaving the caller's whole map unchanged; extreme but valid
 // input (aspect ratios to 1e8, nearly and exactly equal eigenvalues, far
 // coordinates, zero-length edges, disconnected graphs, isolated vertices, a
-// single vertex, an empty graph), each checked against the ALGORITHM.md
-// section 6 invariants; termination of the literal mode, determinism, and the
+// single vertex, an empty graph), each checked against the invariants of the
+// manual, section MGInvariants; termination of the literal mode, determinism, and the
 // dependence of tensor results on the vertex order.
 
 #include "test_harness.h"

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The Mesh_gradation authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The ALGORITHM.md section 6 invariants of a graded tensor field, as functions
+// The invariants of a graded tensor field (the manual, section MGInvariants), as functions
 // shared by test/test_robustness.cpp and the libFuzzer targets of test/fuzz/:
 // finite and SPD (decided exactly), never coarser (M_out - M_in positive semi-definite,
 // relative), and the law's own gamma0 bound: on every edge the law, applied to

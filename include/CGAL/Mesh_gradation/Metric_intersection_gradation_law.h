@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The span-and-intersect laws of Alauzet (2010), used by MMG, Omega_h,
-// refine, BAMG and tucanos, as models of `EdgeGradationLaw` (ALGORITHM.md
-// section 5). On an edge pq, the metric of p is *spanned* to q, every principal
+// refine, BAMG and tucanos, as models of `EdgeGradationLaw` (the manual,
+// section MGOtherLaws). On an edge pq, the metric of p is *spanned* to q, every principal
 // size h_i of M_p growing to h_i g_i, and q is corrected by intersection,
 // M_q <- M_q ∩ M_p(q); and symmetrically. With L = |pq|, ell = the length of pq
 // measured in M_p, beta = ln(gamma0) and t the physical weight:

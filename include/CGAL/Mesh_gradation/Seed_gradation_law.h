@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The per-edge law of Li, Remacle, Chevaugeon and Shephard (2004), section 3,
-// as made precise by the package's specification (ALGORITHM.md section 3):
+// as made precise by the package's specification (the manual, section MGSeedLaw):
 // a model of `EdgeGradationLaw`, and the default law of grade_metric_field().
 
 #ifndef CGAL_MESH_GRADATION_SEED_GRADATION_LAW_H

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The Mesh_gradation authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Exact isotropic gradation (ALGORITHM.md section 4). The per-edge law
+// Exact isotropic gradation (the manual, section MGScalar). The per-edge law
 // h_p = min(h_p, h_q + L ln(gamma0)) has a unique fixed point,
 //
 //     h(v) = min over u of ( h0(u) + ln(gamma0) * dist_G(u, v) ),

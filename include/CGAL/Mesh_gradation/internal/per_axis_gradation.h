@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The Mesh_gradation authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Diagonal metric fields, graded exactly (ALGORITHM.md sections 4 and 6).
+// Diagonal metric fields, graded exactly (the manual, section MGDiagonal).
 // When every tensor is diagonal in the coordinate axes and the law acts on
 // diagonal tensors axis by axis as the isotropic law does (the seed law, the
 // physical-space law), the law's fixed point is unique: on each axis k it is

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The traversal of the seed paper's figure 11, as corrected by the
-// specification (ALGORITHM.md section 4), for any per-edge law:
+// specification (the manual, section MGTraversal), for any per-edge law:
 //  - the queue starts with every edge sorted by (smaller, larger) vertex number,
 //  - first in, first out; each edge at most once in the queue (an O(1) tag),
 //  - an edge is untagged *before* it is processed, so that an edge whose
