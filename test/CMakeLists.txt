@@ -34,7 +34,10 @@ if(MESH_GRADATION_BUILD_EXAMPLES)
 endif()
 mesh_gradation_test(test_robustness)
 
-# gmsh as a client (examples/gmsh_background_field.cpp): skipped when gmsh is not installed.
+# The gmsh MSH writer, then gmsh as a client (examples/gmsh_background_field.cpp): skipped when
+# gmsh is not installed.
+mesh_gradation_test(test_gmsh_msh)
+target_compile_definitions(test_gmsh_msh PRIVATE MESH_GRADATION_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_gmsh_msh_output")
 if(MESH_GRADATION_BUILD_EXAMPLES)
   add_test(NAME gmsh_pipeline COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:gmsh_background_field>
            -DGEO=${PROJECT_SOURCE_DIR}/examples/gmsh_layer.geo -DWORK=${CMAKE_CURRENT_BINARY_DIR}/gmsh_pipeline
