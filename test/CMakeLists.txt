@@ -62,3 +62,15 @@ if(MESH_GRADATION_VTK_PYTHON)
 else()
   message(STATUS "Mesh_gradation: no python3 with VTK (apt-get install python3-vtk9), test vtu_read_by_vtk not run")
 endif()
+
+# The gmsh MSH writer, then gmsh as a client (examples/gmsh_background_field.cpp): skipped when
+# gmsh is not installed.
+mesh_gradation_test(test_gmsh_msh)
+target_compile_definitions(test_gmsh_msh PRIVATE MESH_GRADATION_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_gmsh_msh_output")
+if(MESH_GRADATION_BUILD_EXAMPLES)
+  add_test(NAME gmsh_pipeline COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:gmsh_background_field>
+           -DGEO=${PROJECT_SOURCE_DIR}/examples/gmsh_layer.geo -DWORK=${CMAKE_CURRENT_BINARY_DIR}/gmsh_pipeline
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/gmsh_pipeline.cmake)
+  set_tests_properties(gmsh_pipeline PROPERTIES SKIP_RETURN_CODE 77 LABELS example)
+  set_property(GLOBAL APPEND PROPERTY MESH_GRADATION_RUN_EXAMPLES gmsh_background_field.cpp)
+endif()
