@@ -728,15 +728,35 @@ TEST_CASE("the literal mode may ratchet for thousands of visits: the cap stops i
   {
     auto m = M;
     const auto r = MG::grade_metric_field(g, vector_map(m, g), np.never_coarser(false).maximum_edge_visits(1000));
-    CHECK(!r.converged);
+    CHECK(!r.converged && r.visit_cap_reached);
     CHECK(r.edge_visits == 1000);
     CHECK(r.modified_vertices > 0); // the partial result is written
   }
   {
     auto m = M;
     const auto r = MG::grade_metric_field(g, vector_map(m, g), np.never_coarser(false));
-    CHECK(r.converged && r.edge_visits == 9925);
+    CHECK(r.converged && !r.visit_cap_reached && r.edge_visits == 9925);
   }
+}
+
+TEST_CASE("the literal mode's default cap: 10 visits per edge (at least 10^6), reported as reached")
+{
+  // Random ellipsoids on 15000 points: the literal law does not settle (the
+  // default mode needs about 4 visits per edge).
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> u(0, 1);
+  const auto dt = random_delaunay_3(15000, 42);
+  Indexed_graph ig(dt.points.size(), dt.edges);
+  std::vector<Eigen::Matrix3d> M;
+  for(std::size_t i = 0; i < dt.points.size(); ++i) {
+    const double h = 0.01 + 0.1 * u(rng);
+    M.push_back(metric_from<3>(random_rotation(rng), Eigen::Vector3d(h, h * (1 + 4 * u(rng)), h * (1 + 20 * u(rng)))));
+  }
+  const auto r = MG::grade_metric_field(ig.g, vector_map(M, ig.g),
+                                        MG::parameters::vertex_point_map(point_map(dt.points, ig.g)).never_coarser(false));
+  CHECK(r.number_of_edges > 100000); // so that 10 |E| > 10^6
+  CHECK(!r.converged && r.visit_cap_reached && r.stalled_edges == 0);
+  CHECK(r.edge_visits == 10 * r.number_of_edges);
 }
 
 // ---------------------------------------------------------------- visitor, bad input

@@ -18,6 +18,9 @@ struct Gradation_report
   /// the bound). `false` when the cap on edge visits stopped the run, or when
   /// edges stalled (`stalled_edges > 0`).
   bool converged = true;
+  /// `true` when the cap on edge visits (`maximum_edge_visits`) stopped the run
+  /// before it converged; the partial result is written all the same.
+  bool visit_cap_reached = false;
   /// Tensor laws: the number of edges on which the law asked for a change that
   /// left both tensors as they were, bit for bit (rounding, with extreme
   /// anisotropy, can keep the never-coarser intersection from making it). Such

@@ -154,7 +154,9 @@ by axis, by the algorithm of `grade_size_field()` (section \ref MGDiagonal): the
     \cgalParamDescription{the cap on edge visits. When it is reached the run stops, the partial
       result is written and the report has `converged == false`}
     \cgalParamType{`std::size_t`}
-    \cgalParamDefault{\f$ \max(10^6, 1000\,|E|) \f$, with \f$ |E| \f$ the number of edges}
+    \cgalParamDefault{\f$ \max(10^6, 1000\,|E|) \f$, with \f$ |E| \f$ the number of edges;
+      \f$ \max(10^6, 10\,|E|) \f$ with `never_coarser(false)`, whose literal law on random fields
+      does not settle (the default mode needs 2 to 5 visits per edge)}
     \cgalParamExtra{A parallel run may pass the cap by the visits of the scopes that run at the
       same time as the one that reaches it. A diagonal field is graded axis by axis
       (section \ref MGDiagonal) only if the cap is at least \f$ d \, |E| \f$.}
@@ -225,8 +227,8 @@ by axis, by the algorithm of `grade_size_field()` (section \ref MGDiagonal): the
   \cgalParamNEnd
 \cgalNamedParamsEnd
 
-\returns a `Gradation_report`: `converged` is `false` if the visit cap stopped the run or if
-         edges stalled (`stalled_edges`); `edge_visits` counts the queue visits (for a diagonal
+\returns a `Gradation_report`: `converged` is `false` if the visit cap stopped the run
+         (`visit_cap_reached`) or if edges stalled (`stalled_edges`); `edge_visits` counts the queue visits (for a diagonal
          field graded axis by axis, each edge once per axis; possibly more in parallel, whose
          rounds may examine an edge again: section \ref MGParallel).
 \throws Invalid_input_error for a tensor that is not valid for the kernel (finite, symmetric
@@ -292,7 +294,9 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
   const std::size_t m = snapshot.graph.number_of_edges();
   visitor.on_started(n, m);
 
-  const std::size_t default_cap = (std::max)(std::size_t(1000000), 1000 * m);
+  // The literal law need not settle, and on random fields it does not: its
+  // default cap bounds the time a user waits for an answer that may not come.
+  const std::size_t default_cap = (std::max)(std::size_t(1000000), (settings.never_coarser ? 1000 : 10) * m);
   const std::size_t cap = choose_parameter(get_parameter(np, internal_np::maximum_edge_visits), default_cap);
 
   // Read and check every tensor before anything is written, on several
@@ -396,6 +400,7 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
 
   Gradation_report report;
   report.converged = run.converged;
+  report.visit_cap_reached = run.capped;
   report.stalled_edges = run.stalled_edges;
   report.edge_visits = run.edge_visits;
   report.number_of_vertices = n;

@@ -197,9 +197,9 @@ Traversal_result run_sweep_traversal_in_parallel(const Traversal_input<Law, Dime
     last_run[s] = phase_id;
     return scope_changed;
   };
-  const bool capped = run_rounds(blocks, maximum_visits, result.edge_visits, run_scope, on_progress);
+  result.capped = run_rounds(blocks, maximum_visits, result.edge_visits, run_scope, on_progress);
   result.stalled_edges = state.flags.number_of_stalled();
-  result.converged = !capped && result.stalled_edges == 0;
+  result.converged = !result.capped && result.stalled_edges == 0;
   return result;
 }
 

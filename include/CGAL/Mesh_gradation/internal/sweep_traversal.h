@@ -48,6 +48,7 @@ namespace internal {
 struct Traversal_result
 {
   bool converged = true;
+  bool capped = false; // the cap on visits stopped the run
   std::size_t edge_visits = 0;
   std::size_t stalled_edges = 0;
 };
@@ -326,8 +327,9 @@ Traversal_result run_sweep_traversal(const Traversal_input<Law, Dimension, Growt
   for(std::uint32_t u = 0; u < n; ++u)
     if(changed.empty() || changed[u])
       dirty += flag_edges_of(u, input.graph, input.edges, state, Every_arc());
-  result.converged = run_sweeps(input, state, orders, dirty, Every_arc(), Ignore_vertex(), maximum_visits,
-                                result.edge_visits, on_progress);
+  result.capped = !run_sweeps(input, state, orders, dirty, Every_arc(), Ignore_vertex(), maximum_visits,
+                              result.edge_visits, on_progress);
+  result.converged = !result.capped;
   result.stalled_edges = state.flags.number_of_stalled();
   if(result.stalled_edges > 0)
     result.converged = false;
