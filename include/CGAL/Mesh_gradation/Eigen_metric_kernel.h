@@ -448,8 +448,11 @@ public:
       if(internal::beyond_solver_precision(ev[0], ev[D - 1])) // decide as decompose() reads it
         ev = internal::Wide_jacobi_eigen<Metric>(symmetrized(M)).eigenvalues;
     }
-    if(!(ev[0] > 0))
-      return "is not positive definite (smallest eigenvalue " + std::to_string(double(ev[0])) + ")";
+    if(!(ev[0] > 0)) {
+      char value[32]; // %g, not std::to_string's %f: 200 digits for -1e200, "-0.000000" for -1e-9
+      std::snprintf(value, sizeof(value), "%.6g", double(ev[0]));
+      return "is not positive definite (smallest eigenvalue " + std::string(value) + ")";
+    }
     const FT lowest = std::sqrt((std::numeric_limits<FT>::min)()), highest = std::sqrt((std::numeric_limits<FT>::max)());
     if(!(ev[0] >= lowest) || !(ev[dimension - 1] <= highest)) {
       char range[96];

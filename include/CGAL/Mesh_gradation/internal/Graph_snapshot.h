@@ -110,6 +110,8 @@ struct Graph_snapshot
     const auto cut_blocks = [this] {
       if constexpr(Parallel)
         blocks = Vertex_blocks(graph.position);
+      else
+        (void)this; // clang's -Wunused-lambda-capture in a sequential instantiation
     };
     const auto renumber = [this]() -> const Mapped_vector<std::uint32_t>& {
       if constexpr(Parallel)

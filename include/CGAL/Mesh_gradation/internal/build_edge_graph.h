@@ -292,7 +292,9 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
     // that fill the rows from their beginnings, the last n from their ends.
     Mapped_vector<std::size_t> next_arc(2 * n);
     populate_pages(next_arc.data(), next_arc.size() * sizeof(std::size_t));
-    const std::size_t ranges = parts / 2;
+    // (never 0: parts > 1 here, but clang warns of a division by zero where
+    // parts is the constant 1 of a sequential instantiation)
+    const std::size_t ranges = (std::max)(parts / 2, std::size_t(1));
     for_each_index_in_parallel(2 * ranges, [&](std::size_t task) {
       const Id first_row = Id(task / 2 * n / ranges), last_row = Id((task / 2 + 1) * n / ranges);
       const auto mine = [first_row, last_row](Id u) { return u >= first_row && u < last_row; };
