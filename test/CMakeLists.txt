@@ -15,12 +15,15 @@ mesh_gradation_test(test_metric_field)
 mesh_gradation_test(test_seed_examples)
 mesh_gradation_test(test_gradation_laws)
 find_package(Threads REQUIRED)
+# The graded fields, and Mesh_3 meshing with them (apart: Mesh_3 makes that
+# translation unit the heavier one, and together they took 5 GB to compile).
+mesh_gradation_test(test_sizing_fields Threads::Threads)
 if(TARGET CGAL::TBB_support)
-  mesh_gradation_test(test_sizing_fields Threads::Threads CGAL::TBB_support)
+  mesh_gradation_test(test_sizing_fields_mesh_3 Threads::Threads CGAL::TBB_support)
   # The parallel traversal (CGAL::Parallel_tag) needs TBB.
   mesh_gradation_test(test_parallel CGAL::TBB_support)
 else()
-  mesh_gradation_test(test_sizing_fields Threads::Threads)
+  mesh_gradation_test(test_sizing_fields_mesh_3 Threads::Threads)
 endif()
 
 # Medit and VTU files, and the command-line tool run on test/data (when the examples are built).

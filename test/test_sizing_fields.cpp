@@ -4,8 +4,10 @@
 // Graded fields for meshers: Graded_sizing_field_3 (Mesh_3's sizing field) and
 // Graded_metric_field_3. Interpolation reproduces linear fields exactly, the
 // three answers (inside, outside, degenerate background), the same answers
-// from several threads, the adaptive sample of a box, bad samples, and Mesh_3
-// meshing a sphere with a graded field: its edges follow the graded sizes.
+// from several threads and after any earlier query (also on background
+// vertices, edges and facets), the adaptive sample of a box and its limit, the
+// bound by the raw function, bad samples and bad query points. Mesh_3 meshing
+// with a graded field: test_sizing_fields_mesh_3.cpp.
 
 #include "test_harness.h"
 
@@ -14,13 +16,9 @@
 #include <CGAL/Mesh_gradation/Graded_sizing_field_3.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Labeled_mesh_domain_3.h>
-#include <CGAL/Mesh_complex_3_in_triangulation_3.h>
-#include <CGAL/Mesh_criteria_3.h>
-#include <CGAL/Mesh_triangulation_3.h>
-#include <CGAL/make_mesh_3.h>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -180,134 +178,6 @@ TEST_CASE("adaptive sample of a box: refined where the function varies")
                MG::Invalid_input_error);
 }
 
-namespace {
-
-// Forwards Mesh_3's queries to a graded field and records which threads asked.
-struct Thread_recording_field
-{
-  typedef double FT;
-  const Sizing_field* field;
-  std::shared_ptr<std::mutex> mutex = std::make_shared<std::mutex>();
-  std::shared_ptr<std::set<std::thread::id>> threads = std::make_shared<std::set<std::thread::id>>();
-
-  template <class Index>
-  double operator()(const Point_3& p, int dimension, const Index& index) const
-  {
-    {
-      std::lock_guard<std::mutex> lock(*mutex);
-      threads->insert(std::this_thread::get_id());
-    }
-    return (*field)(p, dimension, index);
-  }
-};
-
-// Meshes the unit sphere with a graded field and checks that the edges follow
-// the graded sizes; with Parallel_tag, Mesh_3 queries the field from TBB's threads.
-template <class Concurrency_tag>
-void mesh_sphere_with_graded_field()
-{
-  typedef CGAL::Labeled_mesh_domain_3<K> Domain;
-  typedef typename CGAL::Mesh_triangulation_3<Domain, CGAL::Default, Concurrency_tag>::type Tr;
-  typedef CGAL::Mesh_complex_3_in_triangulation_3<Tr> C3t3;
-  typedef CGAL::Mesh_criteria_3<Tr> Criteria;
-  namespace P = CGAL::parameters;
-  const auto sphere = [](const Point_3& p) { return p.x() * p.x() + p.y() * p.y() + p.z() * p.z() - 1; };
-  const Domain domain = Domain::create_implicit_mesh_domain(sphere, K::Sphere_3(CGAL::ORIGIN, 4.),
-                                                            P::relative_error_bound = 1e-6);
-  MG::Adaptive_sampling sampling;
-  sampling.cells_per_side = 8;
-  sampling.maximum_depth = 3;
-  const Sizing_field field = MG::make_graded_sizing_field_3<K>(CGAL::Bbox_3(-1.1, -1.1, -1.1, 1.1, 1.1, 1.1),
-                                                               steep_size, MG::parameters::gradation_ratio(1.5), sampling);
-  const Thread_recording_field recording{&field};
-  const Criteria criteria(P::facet_angle = 25, P::facet_size = recording, P::facet_distance = 0.02,
-                          P::cell_radius_edge_ratio = 3, P::cell_size = recording);
-  CGAL::get_default_random() = CGAL::Random(0);
-  const C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, P::no_perturb(), P::no_exude());
-  CHECK(c3t3.number_of_cells_in_complex() > 500);
-  // Mesh_3 bounds the circumradius R of every cell by the size at its
-  // circumcenter, so an edge is at most 2R; the graded size changes by at most
-  // R ln(gamma0) from there to the edge's midpoint, so L / h(midpoint) <= 2 / (1 - ln 1.5) = 3.4.
-  double ratio_near = 0, ratio_far = 0, length_near = 0, length_far = 0, largest_ratio = 0;
-  std::size_t n_near = 0, n_far = 0;
-  const Tr& tr = c3t3.triangulation();
-  for(auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c)
-    for(int i = 0; i < 4; ++i)
-      for(int j = i + 1; j < 4; ++j) {
-        const Point_3 a = tr.point(c, i).point();
-        const Point_3 b = tr.point(c, j).point();
-        const Point_3 m = CGAL::midpoint(a, b);
-        const double L = std::sqrt(CGAL::squared_distance(a, b));
-        const double h = field(m);
-        const double d = std::sqrt(CGAL::squared_distance(m, Point_3(1, 0, 0)));
-        largest_ratio = std::max(largest_ratio, L / h);
-        if(d < 0.3) {
-          ratio_near += L / h;
-          length_near += L;
-          ++n_near;
-        } else if(d > 1.2) {
-          ratio_far += L / h;
-          length_far += L;
-          ++n_far;
-        }
-      }
-  ratio_near /= double(n_near), ratio_far /= double(n_far);
-  length_near /= double(n_near), length_far /= double(n_far);
-  std::cout << "  " << recording.threads->size() << " thread(s) queried the field; "
-            << c3t3.number_of_cells_in_complex() << " cells; edge length / graded size: mean " << ratio_near
-            << " near the pole, " << ratio_far << " far from it, largest " << largest_ratio << "; mean lengths "
-            << length_near << ", " << length_far << "\n";
-  CHECK(largest_ratio < 2 / (1 - std::log(1.5)));
-  // The edges follow the size: the same ratio band near and far, while the
-  // lengths differ several times.
-  CHECK(ratio_near > 0.5 && ratio_near < 1.7);
-  CHECK(ratio_far > 0.5 && ratio_far < 1.7);
-  CHECK(length_far > 3 * length_near);
-  // The second way to build a background: the function at the vertices of this first mesh.
-  const Sizing_field from_mesh = MG::make_graded_sizing_field_3(c3t3, steep_size, MG::parameters::gradation_ratio(1.5));
-  CHECK(from_mesh.background().number_of_vertices() == tr.number_of_vertices());
-  std::size_t coarser = 0;
-  for(auto v : from_mesh.background().finite_vertex_handles())
-    coarser += v->info() > steep_size(v->point());
-  CHECK(coarser == 0 && from_mesh.report().modified_vertices > 0);
-
-  // With Parallel_tag, a parallel snapshot walks Mesh_3's concurrent
-  // containers from both ends (the traits' edge parts): every vertex keeps
-  // the serial snapshot's neighbours. (The parallel grading of a snapshot is
-  // tested in test_parallel; this file is already the slowest build of the
-  // sanitizer pass: 15 minutes and 10 GB on a slow day.)
-  if constexpr(std::is_same<Concurrency_tag, CGAL::Parallel_tag>::value) {
-    const auto np = MG::parameters::gradation_ratio(1.2);
-    typedef std::decay_t<decltype(np)> NP;
-    const MG::internal::Graph_snapshot<C3t3, NP> serial(c3t3, np, "test");
-    const MG::internal::Graph_snapshot<C3t3, NP, true> parallel(c3t3, np, "test");
-    const auto neighbours = [](const auto& snapshot) {
-      std::map<const void*, std::set<const void*> > rows;
-      for(std::size_t i = 0; i < snapshot.number_of_vertices(); ++i)
-        for(std::size_t a = snapshot.graph.row_begin[i]; a < snapshot.graph.row_begin[i + 1]; ++a)
-          rows[&*snapshot.vertices[i]].insert(&*snapshot.vertices[snapshot.graph.arc_target[a]]);
-      return rows;
-    };
-    CHECK(serial.graph.number_of_arcs() == 2 * tr.number_of_finite_edges() &&
-          parallel.graph.number_of_arcs() == serial.graph.number_of_arcs() &&
-          neighbours(parallel) == neighbours(serial));
-  }
-}
-
-} // namespace
-
-TEST_CASE("Mesh_3 meshes a sphere with the graded field: edge lengths follow the graded sizes")
-{
-  mesh_sphere_with_graded_field<CGAL::Sequential_tag>();
-}
-
-#ifdef CGAL_LINKED_WITH_TBB
-TEST_CASE("parallel Mesh_3 (Parallel_tag) queries the graded field from several threads: the same bounds hold")
-{
-  mesh_sphere_with_graded_field<CGAL::Parallel_tag>();
-}
-#endif
-
 TEST_CASE("graded metric field: log-Euclidean and linear interpolation, outside, vertex values")
 {
   // Two diagonal metrics, sizes (0.1, 0.4, 0.4) and (0.4, 0.1, 0.4), far enough apart not to be graded.
@@ -339,5 +209,316 @@ TEST_CASE("graded metric field: log-Euclidean and linear interpolation, outside,
   samples[3].second(0, 1) = 1;
   CHECK_THROWS(Metric_field(samples), MG::Invalid_input_error);
 }
+
+namespace {
+
+// A structured background (a jittered-free lattice, not on integers, so that
+// the arithmetic rounds) and the points that lie exactly on its vertices,
+// edges and facets: vertices, midpoints of axis-parallel edges, points of
+// facets that lie in a coordinate plane (and the centroids and midpoints of
+// all the others, which may or may not lie exactly there).
+struct Lattice_background
+{
+  std::vector<Point_3> points;
+  std::vector<Point_3> queries;
+
+  explicit Lattice_background(int n = 6)
+  {
+    for(int k = 0; k <= n; ++k)
+      for(int j = 0; j <= n; ++j)
+        for(int i = 0; i <= n; ++i)
+          points.emplace_back(0.0123 + 0.1 * i, 0.0456 + 0.1 * j, 0.0789 + 0.1 * k);
+  }
+
+  template <class Triangulation>
+  void add_queries(const Triangulation& dt)
+  {
+    for(auto v : dt.finite_vertex_handles())
+      queries.push_back(v->point());
+    for(const auto& e : dt.finite_edges())
+      queries.push_back(CGAL::midpoint(e.first->vertex(e.second)->point(), e.first->vertex(e.third)->point()));
+    for(const auto& f : dt.finite_facets()) {
+      const Point_3 a = f.first->vertex((f.second + 1) & 3)->point(), b = f.first->vertex((f.second + 2) & 3)->point(),
+                    c = f.first->vertex((f.second + 3) & 3)->point();
+      Point_3 g = CGAL::centroid(a, b, c);
+      // In a coordinate plane: that coordinate exactly, the others the centroid's.
+      if(a.x() == b.x() && a.x() == c.x())
+        g = Point_3(a.x(), g.y(), g.z());
+      else if(a.y() == b.y() && a.y() == c.y())
+        g = Point_3(g.x(), a.y(), g.z());
+      else if(a.z() == b.z() && a.z() == c.z())
+        g = Point_3(g.x(), g.y(), a.z());
+      queries.push_back(g);
+    }
+  }
+};
+
+// The answers of `answer` at `queries`: in order; in reverse order with a far
+// query before each (so each walk starts elsewhere); and on four threads, each
+// in its own order. All must be the same bits; returns how many differ.
+template <class Answer, class Value>
+std::size_t answers_that_depend_on_the_order(const std::vector<Point_3>& queries, const Answer& answer,
+                                             std::vector<Value>& in_order)
+{
+  in_order.clear();
+  for(const Point_3& p : queries)
+    in_order.push_back(answer(p));
+  std::size_t differ = 0;
+  const std::vector<Point_3> far = random_points(97, 11, 0, 0.7);
+  std::vector<Value> reversed(queries.size());
+  for(std::size_t k = queries.size(); k-- > 0;) {
+    (void)answer(far[k % far.size()]);
+    reversed[k] = answer(queries[k]);
+  }
+  for(std::size_t k = 0; k < queries.size(); ++k)
+    differ += !(reversed[k] == in_order[k]);
+  std::vector<std::vector<Value> > results(4, std::vector<Value>(queries.size()));
+  std::vector<std::thread> threads;
+  for(std::size_t t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      const std::size_t n = queries.size();
+      for(std::size_t k = 0; k < n; ++k) {
+        const std::size_t i = t % 2 == 0 ? (k * 7919 + t * 131) % n : n - 1 - (k * 104729 + t) % n;
+        if(k % (t + 2) == 0)
+          (void)answer(far[(k + t) % far.size()]);
+        results[t][i] = answer(queries[i]);
+      }
+    });
+  for(auto& th : threads)
+    th.join();
+  for(const auto& r : results)
+    for(std::size_t k = 0; k < queries.size(); ++k)
+      differ += !(r[k] == in_order[k]);
+  return differ;
+}
+
+} // namespace
+
+TEST_CASE("answers on background vertices, edges and facets: the same bits whatever the earlier queries and threads")
+{
+  Lattice_background lattice;
+  const auto size = [](const Point_3& p) { return 0.02 + 0.7 * std::sqrt(CGAL::squared_distance(p, Point_3(0.21, 0.33, 0.4))); };
+  std::vector<std::pair<Point_3, double> > samples;
+  for(const Point_3& p : lattice.points)
+    samples.emplace_back(p, size(p));
+  const Sizing_field field(samples, MG::parameters::gradation_ratio(1.3));
+  CHECK(field.report().modified_vertices > 10);
+  lattice.add_queries(field.background());
+  std::vector<double> sizes;
+  const std::size_t size_differ =
+    answers_that_depend_on_the_order(lattice.queries, [&](const Point_3& p) { return double(field(p)); }, sizes);
+  std::cout << "  " << lattice.queries.size() << " queries on vertices, edges and facets: " << size_differ
+            << " sizes that depend on the order or the thread\n";
+  CHECK(size_differ == 0);
+  // At a vertex: its graded size, exactly.
+  std::size_t vertex_exact = 0;
+  for(auto v : field.background().finite_vertex_handles())
+    vertex_exact += field(v->point()) == v->info();
+  CHECK(vertex_exact == field.background().number_of_vertices());
+
+  // The metric field, both interpolations: anisotropic, rotating tensors.
+  std::vector<std::pair<Point_3, Eigen::Matrix3d> > metric_samples;
+  for(const Point_3& p : lattice.points) {
+    const double a = 3 * p.x() + p.y(), h = size(p);
+    Eigen::Matrix3d R;
+    R << std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a), 0, 0, 0, 1;
+    metric_samples.emplace_back(p, R * Eigen::Vector3d(1 / (h * h), 4 / (h * h), 0.25 / (h * h)).asDiagonal() * R.transpose());
+  }
+  for(const MG::Metric_interpolation mode : {MG::Metric_interpolation::log_euclidean, MG::Metric_interpolation::linear}) {
+    const Metric_field metric_field(metric_samples, MG::parameters::gradation_ratio(1.3), mode);
+    Lattice_background on_metric;
+    on_metric.add_queries(metric_field.background());
+    std::vector<Eigen::Matrix3d> metrics;
+    const std::size_t metric_differ = answers_that_depend_on_the_order(
+      on_metric.queries, [&](const Point_3& p) { return Eigen::Matrix3d(metric_field.metric_at(p)); }, metrics);
+    std::cout << "  metric field (" << (mode == MG::Metric_interpolation::linear ? "linear" : "log-Euclidean")
+              << "): " << metric_differ << " metrics that depend on the order or the thread\n";
+    CHECK(metric_differ == 0);
+    std::size_t metric_vertex_exact = 0;
+    for(auto v : metric_field.background().finite_vertex_handles())
+      metric_vertex_exact += metric_field.metric_at(v->point()) == metric_field.metrics()[v->info()];
+    CHECK(metric_vertex_exact == metric_field.background().number_of_vertices());
+  }
+}
+
+TEST_CASE("a query point with a NaN or infinite coordinate: Invalid_input_error naming the coordinate")
+{
+  std::vector<std::pair<Point_3, double> > samples;
+  std::vector<std::pair<Point_3, Eigen::Matrix3d> > metric_samples;
+  for(const Point_3& p : random_points(200, 5)) {
+    samples.emplace_back(p, steep_size(p));
+    metric_samples.emplace_back(p, Eigen::Matrix3d::Identity() / (steep_size(p) * steep_size(p)));
+  }
+  const Sizing_field field(samples);
+  const Metric_field metric_field(metric_samples);
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  const struct
+  {
+    Point_3 p;
+    const char* coordinate;
+  } bad[] = {{Point_3(nan, 0.5, 0.5), "non-finite x coordinate"},
+             {Point_3(0.5, inf, 0.5), "non-finite y coordinate"},
+             {Point_3(0.5, 0.5, -inf), "non-finite z coordinate"},
+             {Point_3(nan, nan, nan), "non-finite x coordinate"}};
+  for(const auto& b : bad)
+    for(int which = 0; which < 3; ++which) {
+      bool thrown = false;
+      try {
+        if(which == 0)
+          (void)field(b.p);
+        else if(which == 1)
+          (void)field(b.p, 3, 0);
+        else
+          (void)metric_field.metric_at(b.p);
+      } catch(const MG::Invalid_input_error& e) {
+        thrown = true;
+        CHECK(e.parameter() == "p");
+        CHECK(!e.has_vertex());
+        CHECK(std::string(e.what()).find(b.coordinate) != std::string::npos);
+        CHECK(std::string(e.what()).find("query point") != std::string::npos);
+      }
+      CHECK(thrown);
+    }
+  // A field on a flat background (nearest vertex) too.
+  const Sizing_field flat(std::vector<std::pair<Point_3, double> >{{Point_3(0, 0, 0), 1.}, {Point_3(1, 0, 0), 2.}});
+  CHECK_THROWS(flat(Point_3(nan, 0, 0)), MG::Invalid_input_error);
+  // And finite points still answer.
+  CHECK(field(Point_3(0.5, 0.5, 0.5)) > 0 && metric_field.size_at(Point_3(0.5, 0.5, 0.5)) > 0);
+}
+
+TEST_CASE("graded metric field: a bad metric is named by its sample; the eigenvalue printed short")
+{
+  std::vector<std::pair<Point_3, Eigen::Matrix3d> > samples;
+  for(const Point_3& p : random_points(30, 6))
+    samples.emplace_back(p, Eigen::Matrix3d::Identity() * 4);
+  const auto error_of = [](const std::vector<std::pair<Point_3, Eigen::Matrix3d> >& s) {
+    try {
+      const Metric_field f(s);
+    } catch(const MG::Invalid_input_error& e) {
+      return e;
+    }
+    return MG::Invalid_input_error("no error", "");
+  };
+  for(const std::size_t k : {std::size_t(1), std::size_t(17)}) {
+    auto bad = samples;
+    bad[k].second(1, 1) = -1e200;
+    const MG::Invalid_input_error e = error_of(bad);
+    const std::string what = e.what();
+    std::cout << "  " << what << "\n";
+    CHECK(e.parameter() == "samples");
+    CHECK(e.vertex_index() == k);
+    CHECK(what.find("sample " + std::to_string(k) + " ") != std::string::npos);
+    CHECK(what.find("smallest eigenvalue -1e+200)") != std::string::npos);
+    CHECK(what.size() < 200);
+  }
+  auto tiny = samples;
+  tiny[2].second(0, 0) = -1e-9;
+  const std::string tiny_what = error_of(tiny).what();
+  CHECK(tiny_what.find("smallest eigenvalue -1e-09)") != std::string::npos);
+  // A point given twice with a bad second metric: named by that sample.
+  auto repeated = samples;
+  repeated.push_back(samples[4]);
+  repeated.back().second(0, 1) = 1;
+  const MG::Invalid_input_error e = error_of(repeated);
+  CHECK(e.parameter() == "samples" && e.vertex_index() == samples.size());
+}
+
+namespace {
+
+// h(p) = min(h_max, h_min + slope d(p)), d the distance to a plane or to a point.
+struct Feature_size
+{
+  Point_3 center;
+  bool plane;
+  double h_min = 0.01, h_max = 0.5, slope = 2;
+  double operator()(const Point_3& p) const
+  {
+    const double d = plane ? std::abs(p.x() - center.x()) : std::sqrt(CGAL::squared_distance(p, center));
+    return std::min(h_max, h_min + slope * d);
+  }
+};
+
+} // namespace
+
+TEST_CASE("a graded sizing field is never coarser than the function it grades, also at a feature between samples")
+{
+  const CGAL::Bbox_3 box(-1, -1, -1, 1, 1, 1);
+  MG::Adaptive_sampling sampling;
+  sampling.cells_per_side = 8;
+  sampling.maximum_depth = 4;
+  for(const bool plane : {true, false}) {
+    const Feature_size f{Point_3(0.1234, -0.0567, 0.0789), plane};
+    const Sizing_field field = MG::make_graded_sizing_field_3<K>(box, f, MG::parameters::gradation_ratio(1.5), sampling);
+    // At the feature (the plane, or the point and around it) and everywhere.
+    std::vector<Point_3> at_feature;
+    if(plane)
+      for(const Point_3& q : random_points(500, 7, -0.9, 0.9))
+        at_feature.emplace_back(f.center.x(), q.y(), q.z());
+    else
+      for(const Point_3& q : random_points(500, 7, -0.01, 0.01))
+        at_feature.push_back(f.center + (q - CGAL::ORIGIN));
+    at_feature.push_back(f.center);
+    double worst_at_feature = 0, worst = 0;
+    for(const Point_3& p : at_feature)
+      worst_at_feature = std::max(worst_at_feature, field(p) / f(p));
+    for(const Point_3& p : random_points(20000, 8, -1, 1))
+      worst = std::max(worst, field(p) / f(p));
+    std::cout << "  " << (plane ? "plane" : "point") << " feature, " << field.background().number_of_vertices()
+              << " samples: largest field / function " << worst_at_feature << " at the feature, " << worst
+              << " anywhere; at the feature itself " << field(f.center) / f(f.center) << "\n";
+    CHECK(worst_at_feature <= 1);
+    CHECK(worst <= 1);
+    CHECK(field(f.center) == f.h_min);
+    // Graded at the samples, as before.
+    std::size_t coarser = 0;
+    for(auto v : field.background().finite_vertex_handles())
+      coarser += v->info() > f(v->point());
+    CHECK(coarser == 0 && field.report().modified_vertices > 0);
+  }
+#ifndef MG_TEST_OLD_API
+  // A field built from samples and the function: bounded by it; from samples alone: not.
+  const Feature_size f{Point_3(0.1234, -0.0567, 0.0789), true};
+  std::vector<std::pair<Point_3, double> > samples;
+  for(const Point_3& p : random_points(3000, 9, -1, 1))
+    samples.emplace_back(p, f(p));
+  const Sizing_field bounded(samples, f, MG::parameters::gradation_ratio(1.5));
+  const Sizing_field unbounded(samples, MG::parameters::gradation_ratio(1.5));
+  CHECK(bounded.knows_size_function() && !unbounded.knows_size_function());
+  CHECK(bounded(f.center) == f.h_min);
+  CHECK(unbounded(f.center) > 2 * f.h_min);
+  // A function that answers badly at a query is an error, not a size.
+  const Sizing_field bad(samples, [&](const Point_3& p) { return p.x() > 0.5 ? -1. : f(p); });
+  CHECK(bad(Point_3(0, 0, 0)) > 0);
+  CHECK_THROWS(bad(Point_3(0.7, 0, 0)), MG::Invalid_input_error);
+#endif
+}
+
+#ifndef MG_TEST_OLD_API
+TEST_CASE("adaptive sample of a box: more samples than maximum_samples is a clear error")
+{
+  const CGAL::Bbox_3 box(-1, -1, -1, 1, 1, 1);
+  const Feature_size f{Point_3(0.1234, -0.0567, 0.0789), true};
+  MG::Adaptive_sampling sampling;
+  sampling.cells_per_side = 8;
+  sampling.maximum_depth = 4;
+  const Sizing_field field = MG::make_graded_sizing_field_3<K>(box, f, MG::parameters::default_values(), sampling);
+  const std::size_t n = field.background().number_of_vertices();
+  sampling.maximum_samples = n; // just enough
+  CHECK(MG::make_graded_sizing_field_3<K>(box, f, MG::parameters::default_values(), sampling).background().number_of_vertices() == n);
+  sampling.maximum_samples = n - 1;
+  bool thrown = false;
+  try {
+    (void)MG::make_graded_sizing_field_3<K>(box, f, MG::parameters::default_values(), sampling);
+  } catch(const MG::Invalid_input_error& e) {
+    thrown = true;
+    CHECK(e.parameter() == "sampling");
+    CHECK(std::string(e.what()).find("exceeds " + std::to_string(n - 1) + " samples") != std::string::npos);
+    CHECK(std::string(e.what()).find("maximum_samples") != std::string::npos);
+  }
+  CHECK(thrown);
+  sampling.maximum_samples = 7;
+  CHECK_THROWS(MG::make_graded_sizing_field_3<K>(box, f, MG::parameters::default_values(), sampling), MG::Invalid_input_error);
+}
+#endif
 
 TEST_MAIN()

@@ -16,6 +16,7 @@
 #include <CGAL/Mesh_gradation/Triangulation_3_graph_traits.h>
 #include <CGAL/Mesh_gradation/grade_metric_field.h>
 #include <CGAL/Mesh_gradation/internal/background_location.h>
+#include <CGAL/Mesh_gradation/internal/common_parameters.h>
 #include <CGAL/Mesh_gradation/parameters.h>
 
 #include <CGAL/Delaunay_triangulation_3.h>
@@ -51,13 +52,19 @@ graded by `grade_metric_field()` with the named parameters given (law,
 ratio, ...), and answered at any point:
 - inside the background's convex hull: the interpolation of the metrics of the
   cell containing the point, with its barycentric weights (`Metric_interpolation`);
+  at a background vertex, its graded metric; on an edge or a facet, the
+  interpolation on that face alone, its vertices in the order of their points
+  (the same bits whichever incident cell the point location ended in);
 - outside it: the intersection of the three metrics of a hull facet that sees
   it (finer than each: the safe side; the same facet on every thread);
 - on a background of dimension < 3: the metric of the nearest vertex.
 
 `size_at(p)` and the Mesh_3 call operator give the smallest size of
 `metric_at(p)`, `1 / sqrt(lambda_max)`: Mesh_3 meshes isotropically. Queries are
-safe from several threads (per-thread location hint, no shared mutable state).
+safe from several threads (per-thread location hint, no shared mutable state),
+and every answer is a function of the point alone, whatever the thread and its
+earlier queries. A query point with a non-finite coordinate is an
+`Invalid_input_error` (parameter `"p"`).
 
 \tparam GeomTraits a model of `DelaunayTriangulationTraits_3`, e.g. `CGAL::Epick`.
 \tparam MetricKernel a model of `MetricKernel` of dimension 3 (default
@@ -95,8 +102,10 @@ public:
   /// \param np the named parameters of the gradation (law, ratio, ...).
   /// \param interpolation how queries interpolate inside a cell.
   /// \param kernel the tensor algebra.
-  /// \throws Invalid_input_error if `samples` is empty or holds a non-finite
-  ///         point, or as `grade_metric_field()` (a metric that is not symmetric positive definite).
+  /// \throws Invalid_input_error if `samples` is empty, holds a non-finite
+  ///         point or a metric that is not valid (`MetricKernel::check()`: finite, symmetric,
+  ///         positive definite, eigenvalues in range), naming the sample (parameter
+  ///         `"samples"`, `vertex_index()` its position in `samples`), or as `grade_metric_field()`.
   template <class PointMetricRange, class NamedParameters = parameters::Default_named_parameters>
   explicit Graded_metric_field_3(const PointMetricRange& samples,
                                  const NamedParameters& np = parameters::default_values(),
@@ -107,8 +116,18 @@ public:
     constexpr const char* function_name = "CGAL::Mesh_gradation::Graded_metric_field_3";
     std::vector<std::pair<Point_3, std::size_t> > points;
     std::vector<Metric> metrics;
+    // The metrics are checked here, by sample, not by the gradation: it
+    // would name a vertex of the background's own numbering.
+    const bool validate = internal::validation_enabled(np);
     for(const auto& sample : samples) {
       const Point_3& q = internal::checked_sample_point(sample.first, points.size(), function_name);
+      if(validate) {
+        const std::string problem = kernel_.check(sample.second);
+        if(!problem.empty())
+          throw Invalid_input_error(std::string(function_name) + ": the metric of sample " +
+                                      std::to_string(points.size()) + " " + problem,
+                                    "samples", points.size());
+      }
       points.emplace_back(q, metrics.size());
       metrics.push_back(sample.second);
     }
@@ -125,14 +144,8 @@ public:
         if(last - first == 1)
           continue;
         Metric all = metrics[points[first].second];
-        for(std::size_t i = first; i < last; ++i) {
-          const std::string problem = kernel_.check(metrics[points[i].second]);
-          if(!problem.empty())
-            throw Invalid_input_error(std::string(function_name) + ": the metric of sample " +
-                                        std::to_string(points[i].second) + " " + problem,
-                                      "samples", points[i].second);
+        for(std::size_t i = first; i < last; ++i)
           all = kernel_.intersect(all, metrics[points[i].second]);
-        }
         for(std::size_t i = first; i < last; ++i)
           metrics[points[i].second] = all;
       }
@@ -152,10 +165,12 @@ public:
   }
 
   /// The interpolated metric at `p` (see the class description for the three cases).
+  /// \throws Invalid_input_error if `p` has a non-finite coordinate.
   Metric metric_at(const Point_3& p) const
   {
     typedef internal::Background_location<Background> Location;
-    const Location where = internal::locate_in_background(*background_, p, id_, grid_);
+    const Location where = internal::locate_in_background(*background_, p, id_, grid_,
+                                                          "CGAL::Mesh_gradation::Graded_metric_field_3");
     const auto metric_of = [&](int i) -> const Metric& { return metrics_[where.vertices[std::size_t(i)]->info()]; };
     if(where.kind == Location::outside) {
       Metric M = metric_of(0);
@@ -163,20 +178,21 @@ public:
         M = kernel_.intersect(M, metric_of(i));
       return M;
     }
-    if(where.kind == Location::nearest)
+    if(where.kind == Location::nearest || where.count == 1)
       return metric_of(0);
     Metric S = Metric::Zero();
     if(interpolation_ == Metric_interpolation::linear) {
-      for(int i = 0; i < 4; ++i)
+      for(int i = 0; i < where.count; ++i)
         S += where.weights[std::size_t(i)] * metric_of(i);
       return S;
     }
-    for(int i = 0; i < 4; ++i)
+    for(int i = 0; i < where.count; ++i)
       S += where.weights[std::size_t(i)] * logarithms_[where.vertices[std::size_t(i)]->info()];
     return kernel_.exp(S);
   }
 
   /// The smallest size of the metric at `p`, 1 / sqrt(lambda_max).
+  /// \throws Invalid_input_error if `p` has a non-finite coordinate.
   FT size_at(const Point_3& p) const
   {
     return FT(kernel_.decompose(metric_at(p)).sizes[MetricKernel::dimension - 1]);

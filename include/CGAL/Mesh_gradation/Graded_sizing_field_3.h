@@ -30,8 +30,10 @@
 #include <array>
 #include <cstdint>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -50,15 +52,34 @@ an adaptive sample of a bounding box, or from any (point, size) samples.
 
 Answers at a point:
 - inside the background's convex hull: the barycentric interpolation in the
-  cell that contains it (exact for a linear field that is already graded);
+  cell that contains it (exact for a linear field that is already graded); at a
+  point on a background vertex, edge or facet, the interpolation on that face
+  alone, its vertices taken in the order of their points, so that the answer
+  does not depend on which incident cell the point location ended in;
 - outside it: the smallest size of the three vertices of a hull facet that
   sees it (finer is the safe side; always the same facet for the same point);
 - on a background of dimension < 3 (all samples coplanar, or fewer than 4):
   the size of the nearest vertex (found by a scan: such backgrounds are tiny).
 
-Queries locate the point starting from the cell of the previous query of the
-same thread on the same field (a `thread_local` hint): under `CGAL::Parallel_tag`
-threads share nothing mutable. Copies share the background (immutable).
+When the field knows the function it grades (built by
+`make_graded_sizing_field_3()`, or by the constructor that takes the function),
+the answer is the smaller of that interpolation and the function at the point:
+never coarser than the function anywhere, also between samples, where a sharp
+minimum of the function (a feature) that falls between them would otherwise be
+interpolated over (1.9 times the smallest size at a plane feature, with the
+default sampling). Where the function is the smaller, the answer follows it,
+so it is graded at the samples and wherever the interpolation is the smaller.
+The function is then called at every query, from the mesher's threads under
+`CGAL::Parallel_tag`.
+
+Every answer is a function of the point alone, the same bits on every thread
+and after any earlier query: queries locate the point starting from the cell
+of the previous query of the same thread on the same field (a `thread_local`
+hint), and the answer does not depend on that start (see above). Threads share
+nothing mutable. Copies share the background (immutable).
+
+A query point with a non-finite coordinate is an `Invalid_input_error`
+(parameter `"p"`).
 
 \tparam GeomTraits a model of `DelaunayTriangulationTraits_3`, e.g. `CGAL::Epick`.
 
@@ -93,12 +114,87 @@ public:
   /// \param np the named parameters of the gradation.
   /// \throws Invalid_input_error if `samples` is empty, holds a non-finite
   ///         point, or as `grade_size_field()` (a size that is not finite and > 0).
-  template <class PointSizeRange, class NamedParameters = parameters::Default_named_parameters>
+  template <class PointSizeRange, class NamedParameters = parameters::Default_named_parameters,
+            class = std::enable_if_t<!std::is_invocable<const NamedParameters&, const Point_3&>::value> >
   explicit Graded_sizing_field_3(const PointSizeRange& samples,
                                  const NamedParameters& np = parameters::default_values())
     : id_(internal::new_field_id())
   {
-    constexpr const char* function_name = "CGAL::Mesh_gradation::Graded_sizing_field_3";
+    build(samples, np);
+  }
+
+  /// As above, and the field keeps `size_function`: every answer is at most
+  /// `size_function(p)` (see the class description).
+  /// \tparam SizeFunction a copyable callable taking a `Point_3` and returning a number
+  ///         (finite and > 0), safe to call from several threads at once.
+  /// \param samples the points and their sizes, e.g. `size_function` at a sample of points.
+  /// \param size_function the function the samples come from.
+  /// \param np the named parameters of the gradation.
+  /// \throws Invalid_input_error as above; a query throws it if `size_function`
+  ///         returns a value that is not finite and > 0 (parameter `"size_function"`).
+  template <class PointSizeRange, class SizeFunction, class NamedParameters = parameters::Default_named_parameters,
+            class = std::enable_if_t<std::is_invocable<const SizeFunction&, const Point_3&>::value> >
+  Graded_sizing_field_3(const PointSizeRange& samples, const SizeFunction& size_function,
+                        const NamedParameters& np = parameters::default_values())
+    : id_(internal::new_field_id())
+  {
+    build(samples, np);
+    function_ = std::make_shared<const std::function<double(const Point_3&)> >(
+      [size_function](const Point_3& p) { return CGAL::to_double(size_function(p)); });
+  }
+
+  /// The size at `p`, as Mesh_3 asks for it (`dim` and `index` are not used).
+  /// \tparam Index the index type of Mesh_3's domain.
+  template <class Index>
+  FT operator()(const Point_3& p, int, const Index&) const
+  {
+    return size_at(p);
+  }
+
+  /// The size at `p`.
+  FT operator()(const Point_3& p) const { return size_at(p); }
+
+  /// The size at `p` (see the class description for the three cases).
+  /// \throws Invalid_input_error if `p` has a non-finite coordinate.
+  FT size_at(const Point_3& p) const
+  {
+    typedef internal::Background_location<Background> Location;
+    const Location where = internal::locate_in_background(*background_, p, id_, grid_, function_name);
+    double h = 0;
+    if(where.kind == Location::outside) {
+      h = where.vertices[0]->info();
+      for(int i = 1; i < where.count; ++i)
+        h = (std::min)(h, where.vertices[std::size_t(i)]->info());
+    } else {
+      for(int i = 0; i < where.count; ++i)
+        h += where.weights[std::size_t(i)] * where.vertices[std::size_t(i)]->info();
+    }
+    if(function_) {
+      const double f = (*function_)(p);
+      if(!(f > 0) || !std::isfinite(f))
+        throw Invalid_input_error(std::string(function_name) + ": the size function returned " +
+                                    internal::describe_value(f) + " at (" + internal::describe_value(CGAL::to_double(p.x())) +
+                                    ", " + internal::describe_value(CGAL::to_double(p.y())) + ", " +
+                                    internal::describe_value(CGAL::to_double(p.z())) + "); sizes must be finite and > 0",
+                                  "size_function");
+      h = (std::min)(h, f);
+    }
+    return FT(h);
+  }
+
+  /// The background triangulation, whose vertices carry the graded sizes.
+  const Background& background() const { return *background_; }
+  /// What the gradation of the background did.
+  const Gradation_report& report() const { return report_; }
+  /// Whether answers are bounded by the graded function (see the class description).
+  bool knows_size_function() const { return bool(function_); }
+
+private:
+  static constexpr const char* function_name = "CGAL::Mesh_gradation::Graded_sizing_field_3";
+
+  template <class PointSizeRange, class NamedParameters>
+  void build(const PointSizeRange& samples, const NamedParameters& np)
+  {
     std::vector<std::pair<Point_3, double> > points;
     for(const auto& sample : samples) {
       const Point_3& q = internal::checked_sample_point(sample.first, points.size(), function_name);
@@ -127,50 +223,17 @@ public:
     grid_ = internal::Start_grid<Background>(*dt);
   }
 
-  /// The size at `p`, as Mesh_3 asks for it (`dim` and `index` are not used).
-  /// \tparam Index the index type of Mesh_3's domain.
-  template <class Index>
-  FT operator()(const Point_3& p, int, const Index&) const
-  {
-    return size_at(p);
-  }
-
-  /// The size at `p`.
-  FT operator()(const Point_3& p) const { return size_at(p); }
-
-  /// The size at `p` (see the class description for the three cases).
-  FT size_at(const Point_3& p) const
-  {
-    typedef internal::Background_location<Background> Location;
-    const Location where = internal::locate_in_background(*background_, p, id_, grid_);
-    double h = 0;
-    if(where.kind == Location::outside) {
-      h = where.vertices[0]->info();
-      for(int i = 1; i < where.count; ++i)
-        h = (std::min)(h, where.vertices[std::size_t(i)]->info());
-    } else {
-      for(int i = 0; i < where.count; ++i)
-        h += where.weights[std::size_t(i)] * where.vertices[std::size_t(i)]->info();
-    }
-    return FT(h);
-  }
-
-  /// The background triangulation, whose vertices carry the graded sizes.
-  const Background& background() const { return *background_; }
-  /// What the gradation of the background did.
-  const Gradation_report& report() const { return report_; }
-
-private:
   std::shared_ptr<const Background> background_;
   internal::Start_grid<Background> grid_; // handles into *background_
   std::uint64_t id_;
   Gradation_report report_;
+  std::shared_ptr<const std::function<double(const Point_3&)> > function_; // the graded function, if known
 };
 
 /// \ingroup PkgMeshGradationFields
 /// Options of the adaptive sample of a bounding box (`make_graded_sizing_field_3()`).
 /// Valid values: `cells_per_side >= 1`, `0 <= maximum_depth <= 10`,
-/// `relative_variation > 0`, `cell_to_size_ratio >= 0`.
+/// `relative_variation > 0`, `cell_to_size_ratio >= 0`, `maximum_samples >= 8`.
 struct Adaptive_sampling
 {
   /// Cells per side of the initial grid. A feature of the size function that
@@ -185,13 +248,20 @@ struct Adaptive_sampling
   double cell_to_size_ratio = 1;
   /// ... and it is less than this many splits deep.
   int maximum_depth = 6;
+  /// The most samples the octree may make (>= 8): past it, an `Invalid_input_error`
+  /// (parameter `"sampling"`) says so, before the background is built. A
+  /// background costs about 1 KB per sample (triangulation and gradation), so
+  /// the default bounds it near 2 GB; a steep function sampled finely reaches
+  /// it (raise `cell_to_size_ratio`, lower `maximum_depth`, or raise this).
+  std::size_t maximum_samples = 2000000;
 };
 
 /*!
 \ingroup PkgMeshGradationFields
 A graded sizing field sampled at the vertices of a first (coarse) Mesh_3 run:
 `size_function(p)` at every finite vertex of `c3t3.triangulation()`, graded
-with `np`. The background resolves the function only as well as that mesh does.
+with `np`. The background resolves the function only as well as that mesh does;
+the field keeps `size_function`, so that it never answers more than it.
 
 \tparam C3T3 a `Mesh_complex_3_in_triangulation_3` (any type with a nested
         `Triangulation` and a `triangulation()` member).
@@ -218,7 +288,7 @@ auto make_graded_sizing_field_3(const C3T3& c3t3, const SizeFunction& size_funct
     const Point p = bare(v->point());
     samples.emplace_back(p, CGAL::to_double(size_function(p)));
   }
-  return Graded_sizing_field_3<typename CGAL::Kernel_traits<Point>::Kernel>(samples, np);
+  return Graded_sizing_field_3<typename CGAL::Kernel_traits<Point>::Kernel>(samples, size_function, np);
 }
 
 /*!
@@ -232,7 +302,8 @@ Delaunay triangulated and graded with `np`. The samples are moved off the
 lattice by at most 1 % of the finest spacing (an exact lattice makes every Delaunay
 predicate degenerate) and the function is evaluated where they are. A feature of
 the function smaller than the spacing of the initial samples can be missed (user
-manual, section \ref MGMesh3).
+manual, section \ref MGMesh3); the field keeps `size_function` and never answers
+more than it, so such a feature is still honoured where the mesher asks.
 
 \tparam GeomTraits the kernel of the points `size_function` takes, e.g. `CGAL::Epick`
         (not deduced: `make_graded_sizing_field_3<K>(box, f)`).
@@ -245,7 +316,8 @@ manual, section \ref MGMesh3).
 \param sampling the options of the sample.
 \throws Invalid_input_error if `box` is empty or flat, if `sampling` is out of range
         (`cells_per_side >= 1`, `0 <= maximum_depth <= 10`, `relative_variation > 0`,
-        `cell_to_size_ratio >= 0`), or as the constructor of `Graded_sizing_field_3`.
+        `cell_to_size_ratio >= 0`, `maximum_samples >= 8`), if the sample would exceed
+        `sampling.maximum_samples`, or as the constructor of `Graded_sizing_field_3`.
 */
 template <class GeomTraits, class SizeFunction, class NamedParameters = parameters::Default_named_parameters>
 Graded_sizing_field_3<GeomTraits> make_graded_sizing_field_3(const CGAL::Bbox_3& box, const SizeFunction& size_function,
@@ -255,12 +327,13 @@ Graded_sizing_field_3<GeomTraits> make_graded_sizing_field_3(const CGAL::Bbox_3&
   typedef typename GeomTraits::Point_3 Point;
   const auto sampled = internal::adaptive_box_sample(
     box, [&](double x, double y, double z) { return CGAL::to_double(size_function(Point(x, y, z))); },
-    sampling.cells_per_side, sampling.relative_variation, sampling.cell_to_size_ratio, sampling.maximum_depth);
+    sampling.cells_per_side, sampling.relative_variation, sampling.cell_to_size_ratio, sampling.maximum_depth,
+    sampling.maximum_samples);
   std::vector<std::pair<Point, double> > samples;
   samples.reserve(sampled.size());
   for(const auto& s : sampled)
     samples.emplace_back(Point(s.first[0], s.first[1], s.first[2]), s.second);
-  return Graded_sizing_field_3<GeomTraits>(samples, np);
+  return Graded_sizing_field_3<GeomTraits>(samples, size_function, np);
 }
 
 } // namespace Mesh_gradation

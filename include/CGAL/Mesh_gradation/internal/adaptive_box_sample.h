@@ -29,18 +29,21 @@ namespace internal {
 /// a cell split in 8 while `f` (called as f(x, y, z)) varies by more than
 /// `relative_variation` over its 3 x 3 x 3 samples, its longest side is more
 /// than `cell_to_size_ratio` times the smallest of them, and it is less than
-/// `maximum_depth` splits deep. Every value of `f` is computed once.
+/// `maximum_depth` splits deep. Every value of `f` is computed once. More
+/// than `maximum_samples` corners is an error, raised while the octree grows
+/// (a steep function sampled finely would otherwise take gigabytes unannounced).
 template <class Function>
 std::vector<std::pair<std::array<double, 3>, double> > adaptive_box_sample(const CGAL::Bbox_3& box, const Function& f,
                                                        int cells_per_side, double relative_variation,
-                                                       double cell_to_size_ratio, int maximum_depth)
+                                                       double cell_to_size_ratio, int maximum_depth,
+                                                       std::size_t maximum_samples)
 {
   const char* function_name = "CGAL::Mesh_gradation::make_graded_sizing_field_3";
   if(cells_per_side < 1 || maximum_depth < 0 || maximum_depth > 10 || !(relative_variation > 0) ||
-     !(cell_to_size_ratio >= 0))
+     !(cell_to_size_ratio >= 0) || maximum_samples < 8)
     throw Invalid_input_error(std::string(function_name) +
                                 ": Adaptive_sampling needs cells_per_side >= 1, 0 <= maximum_depth <= 10, "
-                                "relative_variation > 0 and cell_to_size_ratio >= 0",
+                                "relative_variation > 0, cell_to_size_ratio >= 0 and maximum_samples >= 8",
                               "sampling");
   if(!(box.xmax() > box.xmin() && box.ymax() > box.ymin() && box.zmax() > box.zmin()))
     throw Invalid_input_error(std::string(function_name) + ": the box is empty or flat", "box");
@@ -78,7 +81,23 @@ std::vector<std::pair<std::array<double, 3>, double> > adaptive_box_sample(const
     return v;
   };
 
+  // The corners, with repeats (a corner is shared by up to 8 leaves) until
+  // they are sorted out, which happens whenever their number doubles, to
+  // check the count as the octree grows.
   std::vector<std::uint64_t> corners;
+  std::size_t distinct = 0;
+  const auto count_corners = [&] {
+    std::sort(corners.begin(), corners.end());
+    corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+    distinct = corners.size();
+    if(distinct > maximum_samples)
+      throw Invalid_input_error(std::string(function_name) + ": the adaptive sample of the box exceeds " +
+                                  std::to_string(maximum_samples) +
+                                  " samples (Adaptive_sampling::maximum_samples): the size function is too steep "
+                                  "for this sampling; raise cell_to_size_ratio, lower maximum_depth or "
+                                  "cells_per_side, or raise maximum_samples",
+                                "sampling");
+  };
   struct Cell
   {
     std::uint64_t i, j, k, size;
@@ -112,13 +131,15 @@ std::vector<std::pair<std::array<double, 3>, double> > adaptive_box_sample(const
         for(int child = 0; child < 8; ++child)
           stack.push_back(Cell{c.i + (child & 1) * h, c.j + ((child >> 1) & 1) * h, c.k + ((child >> 2) & 1) * h, h});
     }
-    if(!split)
+    if(!split) {
       for(int corner = 0; corner < 8; ++corner)
         corners.push_back(key(c.i + (corner & 1) * c.size, c.j + ((corner >> 1) & 1) * c.size,
                               c.k + ((corner >> 2) & 1) * c.size));
+      if(corners.size() > 2 * distinct + 4096)
+        count_corners();
+    }
   }
-  std::sort(corners.begin(), corners.end());
-  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+  count_corners();
   std::vector<std::pair<std::array<double, 3>, double> > samples;
   samples.reserve(corners.size());
   for(const std::uint64_t c : corners) {

@@ -3,7 +3,10 @@
 //
 // Point location in the background triangulation of an interpolated field,
 // with barycentric weights, for the graded fields queried by meshers:
-//  - inside the convex hull: the cell and the weights;
+//  - inside the convex hull: the cell and the weights; on a vertex, an edge
+//    or a facet of the background, that face's vertices in an order of their
+//    own (sorted by point), so that the answer is the same bits whichever
+//    incident cell the walk ended in;
 //  - outside it: the hull facet found by a walk from the infinite cell (a
 //    fixed start, so the same facet on every thread: several facets may see
 //    the point, and a walk from the thread's hint could find another one);
@@ -21,11 +24,13 @@
 #define CGAL_MESH_GRADATION_INTERNAL_BACKGROUND_LOCATION_H
 
 #include <CGAL/Mesh_gradation/Invalid_input_error.h>
+#include <CGAL/Mesh_gradation/internal/error_messages.h>
 
 #include <CGAL/Bbox_3.h>
 #include <CGAL/number_utils.h>
 #include <CGAL/squared_distance_3.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -146,12 +151,71 @@ private:
   std::vector<Cell_handle> cells_;
 };
 
+/// The query point, checked: finite coordinates (a NaN would walk to an
+/// arbitrary cell, and CGAL's predicates only assert on it in debug builds).
+template <class Point>
+void check_query_point(const Point& p, const char* function_name)
+{
+  const double xyz[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+  for(int axis = 0; axis < 3; ++axis)
+    if(!std::isfinite(xyz[axis]))
+      throw Invalid_input_error(std::string(function_name) + ": the query point (" + describe_value(xyz[0]) + ", " +
+                                  describe_value(xyz[1]) + ", " + describe_value(xyz[2]) + ") has a non-finite " +
+                                  "xyz"[axis] + " coordinate",
+                                "p", Invalid_input_error::no_vertex, {xyz[0], xyz[1], xyz[2]});
+}
+
+/// Barycentric weights of `p` on the vertices `v[0 .. count)` of a vertex, an
+/// edge or a facet that contains it, in place: the vertices are first sorted
+/// by their points, so that the weights, and the sum the caller forms in that
+/// order, do not depend on which incident cell the walk returned.
+template <class Location, class Point>
+void interpolate_on_face(Location& result, const Point& p)
+{
+  auto& v = result.vertices;
+  const auto xyz = [](const auto& q) {
+    return std::array<double, 3>{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())};
+  };
+  // Lexicographically (the vertices are distinct points).
+  std::sort(v.begin(), v.begin() + result.count, [&](const auto& a, const auto& b) -> bool {
+    const std::array<double, 3> x = xyz(a->point()), y = xyz(b->point());
+    return x[0] < y[0] || (x[0] == y[0] && (x[1] < y[1] || (x[1] == y[1] && x[2] < y[2])));
+  });
+  const auto minus = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return std::array<double, 3>{a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+  };
+  const auto dot = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  };
+  const auto cross = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return std::array<double, 3>{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  };
+  if(result.count == 1) {
+    result.weights[0] = 1;
+    return;
+  }
+  const std::array<double, 3> a = xyz(v[0]->point()), w = minus(xyz(p), a);
+  const std::array<double, 3> u = minus(xyz(v[1]->point()), a);
+  if(result.count == 2) {
+    result.weights[1] = dot(w, u) / dot(u, u);
+    result.weights[0] = 1 - result.weights[1];
+    return;
+  }
+  const std::array<double, 3> t = minus(xyz(v[2]->point()), a), n = cross(u, t);
+  const double nn = dot(n, n);
+  result.weights[1] = dot(cross(w, t), n) / nn;
+  result.weights[2] = dot(cross(u, w), n) / nn;
+  result.weights[0] = 1 - result.weights[1] - result.weights[2];
+}
+
 template <class Triangulation, class Point>
 Background_location<Triangulation> locate_in_background(const Triangulation& tr, const Point& p,
                                                         std::uint64_t field_id,
-                                                        const Start_grid<Triangulation>& grid)
+                                                        const Start_grid<Triangulation>& grid,
+                                                        const char* function_name)
 {
   typedef Background_location<Triangulation> Location;
+  check_query_point(p, function_name);
   Location result;
   if(tr.dimension() < 3) {
     result.kind = Location::nearest;
@@ -180,9 +244,37 @@ Background_location<Triangulation> locate_in_background(const Triangulation& tr,
   } else if(start == typename Triangulation::Cell_handle()) {
     start = hint;
   }
-  auto c = tr.locate(p, start);
+  typename Triangulation::Locate_type lt;
+  int li = 0, lj = 0;
+  auto c = tr.locate(p, lt, li, lj, start);
   hint = c;
-  if(tr.is_infinite(c)) {
+  // On a vertex, an edge or a facet (exact predicates), the cell returned
+  // depends on the start, so on the thread's previous query: interpolate on
+  // that face alone, in an order of its own (a point exactly there is common:
+  // a previous mesh's vertices, feature points, structured backgrounds).
+  if(lt == Triangulation::VERTEX || lt == Triangulation::EDGE || lt == Triangulation::FACET) {
+    result.kind = Location::inside;
+    if(lt == Triangulation::VERTEX) {
+      result.count = 1;
+      result.vertices[0] = c->vertex(li);
+    } else if(lt == Triangulation::EDGE) {
+      result.count = 2;
+      result.vertices[0] = c->vertex(li);
+      result.vertices[1] = c->vertex(lj);
+    } else {
+      result.count = 3;
+      for(int k = 1; k < 4; ++k)
+        result.vertices[std::size_t(k - 1)] = c->vertex((li + k) & 3);
+    }
+    bool finite = true; // always, since p lies on the face; checked all the same
+    for(int k = 0; k < result.count; ++k)
+      finite = finite && !tr.is_infinite(result.vertices[std::size_t(k)]);
+    if(finite) {
+      interpolate_on_face(result, p);
+      return result;
+    }
+  }
+  if(lt == Triangulation::OUTSIDE_CONVEX_HULL || tr.is_infinite(c)) {
     c = tr.locate(p, tr.infinite_cell());
     result.kind = Location::outside;
     result.count = 0;
@@ -193,6 +285,7 @@ Background_location<Triangulation> locate_in_background(const Triangulation& tr,
       }
     return result;
   }
+  // Strictly inside cell c, the only one that contains p.
   // p = a + x1 (b - a) + x2 (c - a) + x3 (d - a), by Cramer's rule.
   result.kind = Location::inside;
   result.count = 4;
