@@ -9,6 +9,13 @@
 // exception, a crash or a sanitizer report is a finding. When both files read,
 // the field is graded on the mesh (small meshes only): again a valid result
 // or Invalid_input_error, never a crash, and a finite result.
+//
+// The declared-count case: an input that starts with '%' is written with 1 MB
+// of blank lines after each text, so that a section may declare up to a
+// million entries (the readers refuse a count above the bytes left in the
+// file) in a file that holds few. run_fuzzers.sh runs this target with -malloc_limit_mb=16: a
+// reader that reserved the declared count (48 bytes a 3D tensor, 288 a
+// hexahedron kept verbatim) would allocate more, and libFuzzer reports it.
 
 #include <CGAL/Mesh_gradation.h>
 #include <CGAL/Mesh_gradation/IO/Medit.h>
@@ -37,10 +44,14 @@ const std::string& directory()
   return d;
 }
 
-void write(const std::string& path, const char* data, std::size_t size)
+void write(const std::string& path, const char* data, std::size_t size, bool padded)
 {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(data, std::streamsize(size));
+  if(padded) {
+    static const std::string blank_lines(std::size_t(1) << 20, '\n');
+    out.write(blank_lines.data(), std::streamsize(blank_lines.size()));
+  }
 }
 
 template <int D>
@@ -73,12 +84,15 @@ void grade(const MG::IO::Medit_mesh& mesh, const MG::IO::Medit_sol& sol)
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   const char* text = reinterpret_cast<const char*>(data);
+  const bool padded = size > 0 && text[0] == '%';
+  if(padded)
+    ++text, --size;
   std::size_t split = 0;
   while(split < size && text[split] != '\0')
     ++split;
   const std::string mesh_path = directory() + "/in.mesh", sol_path = directory() + "/in.sol";
-  write(mesh_path, text, split);
-  write(sol_path, text + (split < size ? split + 1 : size), split < size ? size - split - 1 : 0);
+  write(mesh_path, text, split, padded);
+  write(sol_path, text + (split < size ? split + 1 : size), split < size ? size - split - 1 : 0, padded);
 
   MG::IO::Medit_mesh mesh;
   bool mesh_ok = true;

@@ -26,9 +26,11 @@ for target in fuzz_edge_law fuzz_medit_readers; do
   $cxx $flags $includes "$here/$target.cpp" -o "$build/$target" -lgmp -lmpfr
 done
 for target in fuzz_edge_law fuzz_medit_readers; do
+  # The Medit target's declared-count inputs (fuzz_medit_readers.cpp) must
+  # read with no allocation of 16 MB or more.
   case $target in
-    fuzz_edge_law) corpus=corpus_edge_law ;;
-    fuzz_medit_readers) corpus=corpus_medit ;;
+    fuzz_edge_law) corpus=corpus_edge_law; malloc_limit=1024 ;;
+    fuzz_medit_readers) corpus=corpus_medit; malloc_limit=16 ;;
   esac
   # Work on a copy: new inputs found by this run do not land in the source tree.
   work="$build/$corpus"
@@ -42,7 +44,7 @@ for target in fuzz_edge_law fuzz_medit_readers; do
     echo "== running $target for $seconds s"
   fi
   if ! (cd "$build" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-        "./$target" $limit -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
+        "./$target" $limit -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=$malloc_limit \
         -max_len=4096 -print_final_stats=1 -artifact_prefix="$build/artifacts/$target-" "$work" \
         > "$build/$target.log" 2>&1); then
     echo "** $target FAILED; last lines of $build/$target.log:"

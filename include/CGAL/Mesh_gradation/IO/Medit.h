@@ -42,6 +42,8 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstddef>
@@ -124,7 +126,20 @@ public:
     std::ifstream in(file_name, std::ios::binary);
     if(!in)
       throw Medit_parse_error(file_name, 0, "cannot open the file (missing or unreadable)");
-    data_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    // In one allocation of the file's size where it has one (growing a string
+    // from an input iterator peaks at about three times the file).
+    in.seekg(0, std::ios::end);
+    const std::streamoff size = in.tellg();
+    in.seekg(0, std::ios::beg);
+    if(size > 0 && in) {
+      data_.resize(std::size_t(size));
+      in.read(&data_[0], size);
+      data_.resize(std::size_t(in.gcount()));
+      in.clear(in.rdstate() & ~(std::ios::failbit | std::ios::eofbit));
+    } else {
+      in.clear();
+      data_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
     if(in.bad())
       throw Medit_parse_error(file_name, 0, "read error");
   }
@@ -206,8 +221,9 @@ public:
   }
 
   /// A section's entry count. Each entry takes at least one byte, so a count
-  /// above the number of bytes left is refused before anything is allocated
-  /// for it (a fuzzed count of 9e8 vertices asked for 2.6 GB).
+  /// above the number of bytes left is refused at once (a fuzzed count of 9e8
+  /// vertices). A count below it may still be far more than the entries that
+  /// follow: nothing is allocated from the count alone (see room_for()).
   std::size_t count(const std::string& section)
   {
     const long long n = integer("the number of entries of " + section);
@@ -217,6 +233,16 @@ public:
       fail(last_line_, "the count of " + section + " (" + std::to_string(n) + ") is larger than the rest of the file can hold"
                        " (truncated file?)");
     return std::size_t(n);
+  }
+
+  /// How many of `wanted` objects of `object_size` bytes to reserve: no more
+  /// than would take the bytes left in the file, which they are read from; the
+  /// storage grows past that only with the entries actually read. (Reserving
+  /// the declared count allocated 48 times a 40 MB file that declared 4e7
+  /// tensors, 1.9 GB, before its parse error.)
+  std::size_t room_for(std::size_t wanted, std::size_t object_size) const
+  {
+    return (std::min)(wanted, (data_.size() - pos_) / object_size);
   }
 
   /// A vertex index of the file (from 1), checked against `n` and returned from 0.
@@ -310,12 +336,14 @@ void read_elements(Medit_tokenizer& in, const std::string& section, std::size_t 
                    std::vector<Medit_element<N> >& elements)
 {
   const std::size_t n = in.count(section);
-  elements.resize(n);
+  elements.reserve(in.room_for(n, sizeof(Medit_element<N>)));
   for(std::size_t i = 0; i < n; ++i) {
     const std::string what = section + " entry " + std::to_string(i + 1) + " of " + std::to_string(n);
+    Medit_element<N> e;
     for(std::size_t k = 0; k < N; ++k)
-      elements[i].vertices[k] = in.vertex_index(number_of_vertices, what);
-    elements[i].reference = long(in.integer("the reference of " + what));
+      e.vertices[k] = in.vertex_index(number_of_vertices, what);
+    e.reference = long(in.integer("the reference of " + what));
+    elements.push_back(e);
   }
 }
 
@@ -445,13 +473,15 @@ inline void read_medit_mesh(const std::string& file_name, Medit_mesh& mesh)
       if(dimension == 0)
         in.fail(t.line, "Vertices before Dimension");
       const std::size_t n = in.count("Vertices");
-      m.points.assign(n, {0., 0., 0.});
-      m.point_references.assign(n, 0);
+      m.points.reserve(in.room_for(n, sizeof(m.points[0]) + sizeof(m.point_references[0])));
+      m.point_references.reserve(m.points.capacity());
       for(std::size_t i = 0; i < n; ++i) {
         const std::string what = "vertex " + std::to_string(i + 1) + " of " + std::to_string(n);
+        std::array<double, 3> xyz{0., 0., 0.};
         for(int k = 0; k < dimension; ++k)
-          m.points[i][k] = in.real("a coordinate of " + what);
-        m.point_references[i] = long(in.integer("the reference of " + what));
+          xyz[std::size_t(k)] = in.real("a coordinate of " + what);
+        m.points.push_back(xyz);
+        m.point_references.push_back(long(in.integer("the reference of " + what)));
       }
     } else if(t.text == "Edges") {
       once(has_edges);
@@ -480,7 +510,7 @@ inline void read_medit_mesh(const std::string& file_name, Medit_mesh& mesh)
       s.keyword = t.text;
       s.count = in.count(t.text);
       s.tokens_per_entry = width;
-      s.tokens.reserve(s.count * width);
+      s.tokens.reserve(in.room_for(s.count * width, sizeof(std::string)));
       for(std::size_t i = 0; i < s.count * width; ++i) {
         internal::Medit_token v = in.require("an entry of " + s.keyword);
         if(!internal::is_number_like(v.text))
@@ -544,12 +574,12 @@ inline void read_medit_sol(const std::string& file_name, const Medit_mesh* mesh,
     s.type = type == 1 ? Medit_sol_type::scalar : Medit_sol_type::tensor;
     s.dimension = dimension;
     const std::size_t k = s.components();
-    s.values.resize(n * k);
+    s.values.reserve(in.room_for(n * k, sizeof(double)));
     for(std::size_t i = 0; i < n; ++i) {
       const std::string what = "vertex " + std::to_string(i + 1) + " of " + std::to_string(n);
       std::size_t first_line = 0;
       for(std::size_t c = 0; c < k; ++c)
-        s.values[i * k + c] = in.real("a value of " + what, c == 0 ? &first_line : nullptr);
+        s.values.push_back(in.real("a value of " + what, c == 0 ? &first_line : nullptr));
       const double* v = &s.values[i * k];
       if(k == 1 && !(v[0] > 0))
         in.fail(first_line, "the size of " + what + " is not > 0");
