@@ -753,18 +753,8 @@ TEST_CASE("a renumbered parallel call names vertices and calls hooks in the grap
     const auto rnp = np.vertex_gradation_ratio_map(boost::make_iterator_property_map(ratio.begin(), index));
     return parallel ? MG::grade_size_field<CGAL::Parallel_tag>(d.g, map, rnp) : MG::grade_size_field(d.g, map, rnp);
   });
-  std::map<std::size_t, double> missing; // an associative map without `late` and `early`
-  for(std::size_t v = 0; v < n; ++v)
-    if(v != late && v != early)
-      missing[v] = input[v];
-  errors_name_early([&](bool parallel) {
-    std::map<std::size_t, double> h = missing;
-    boost::associative_property_map<std::map<std::size_t, double> > map(h);
-    const MG::Gradation_report r = parallel ? MG::grade_size_field<CGAL::Parallel_tag>(d.g, map, np)
-                                            : MG::grade_size_field(d.g, map, np);
-    CHECK(h.size() == missing.size());
-    return r;
-  });
+  // (An associative map that lacks a vertex is a precondition violation, not
+  // an error the package can find: manual, section MGErrors.)
   std::vector<Metric> metrics;
   for(const auto& p : d.points)
     metrics.push_back(diagonal_metric(example_1_sizes(Cube_mesh::Point(p.x(), p.y(), p.z()))));

@@ -15,22 +15,92 @@
 #include "fuzz/invariant_checks.h"
 
 #include <CGAL/Mesh_gradation.h>
+#include <CGAL/Mesh_gradation/IO/Medit.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <boost/graph/adjacency_list.hpp>
+#include <boost/property_map/function_property_map.hpp>
 #include <boost/property_map/property_map.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <map>
+#include <new>
 #include <numeric>
 #include <random>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <unistd.h>
+
+// The bytes allocated through operator new, and their peak while counting:
+// what a reader allocates for a file, measured exactly (a 16-byte header
+// keeps each block's size).
+namespace allocation_count {
+std::atomic<std::size_t> current{0}, peak{0};
+inline void* allocate(std::size_t n)
+{
+  void* block = std::malloc(n + 16);
+  if(block == nullptr)
+    throw std::bad_alloc();
+  *static_cast<std::size_t*>(block) = n;
+  const std::size_t now = current += n;
+  std::size_t seen = peak.load();
+  while(now > seen && !peak.compare_exchange_weak(seen, now)) {
+  }
+  return static_cast<char*>(block) + 16;
+}
+inline void release(void* p) noexcept
+{
+  if(p == nullptr)
+    return;
+  char* block = static_cast<char*>(p) - 16;
+  current -= *reinterpret_cast<std::size_t*>(block);
+  std::free(block);
+}
+/// The peak of the bytes allocated while `f` runs, above those allocated before.
+template <class F>
+std::size_t peak_of(F&& f)
+{
+  const std::size_t before = current.load();
+  peak = before;
+  f();
+  return peak.load() - before;
+}
+} // namespace allocation_count
+
+void* operator new(std::size_t n) { return allocation_count::allocate(n); }
+void* operator new[](std::size_t n) { return allocation_count::allocate(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept
+{
+  try {
+    return allocation_count::allocate(n);
+  } catch(...) {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept
+{
+  try {
+    return allocation_count::allocate(n);
+  } catch(...) {
+    return nullptr;
+  }
+}
+void operator delete(void* p) noexcept { allocation_count::release(p); }
+void operator delete[](void* p) noexcept { allocation_count::release(p); }
+void operator delete(void* p, std::size_t) noexcept { allocation_count::release(p); }
+void operator delete[](void* p, std::size_t) noexcept { allocation_count::release(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { allocation_count::release(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { allocation_count::release(p); }
 
 namespace MG = CGAL::Mesh_gradation;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -277,115 +347,152 @@ struct Nan_law : MG::Seed_gradation_law<K2>
 
 // ================================================================ 1. validation
 
-TEST_CASE("associative maps missing a vertex: sizes, metrics, ratios, frozen flags, points; the container unchanged")
+TEST_CASE("associative maps: a vertex_index_map lacking a vertex is not read (nor grown); a sizes map lacking one is an error")
 {
   const Chain_2 chain;
-  // Sizes: a std::map-backed associative_property_map without vertex 3.
-  {
-    std::map<std::size_t, double> h{{0, 0.2}, {1, 1.}, {2, 1.}, {4, 1.}};
-    const auto before = h;
+  const std::vector<double> input{0.2, 1., 1., 1., 1.};
+  std::vector<double> reference = input;
+  const auto plain_np = MG::parameters::vertex_point_map(chain.point_map()).gradation_ratio(3.);
+  MG::grade_size_field(chain.g, boost::make_iterator_property_map(reference.begin(), get(boost::vertex_index, chain.g)),
+                       plain_np);
+  // A vertex_index_map over a std::map without vertex 2 (and with unusual
+  // values): Boost's associative map would insert the key on reading it, so
+  // the map is not read at all; the result is that of the run without it.
+  for(const bool constant : {false, true}) {
+    std::map<std::size_t, std::size_t> index{{0, 40}, {1, 30}, {3, 20}, {4, 10}};
+    const auto index_before = index;
+    std::vector<double> h = input;
+    const auto sizes = boost::make_iterator_property_map(h.begin(), get(boost::vertex_index, chain.g));
     bool thrown;
     const auto e = expect_error([&] {
-      MG::grade_size_field(chain.g, boost::make_assoc_property_map(h),
-                           MG::parameters::vertex_point_map(chain.point_map()).gradation_ratio(3.));
+      if(constant)
+        MG::grade_size_field(chain.g, sizes, plain_np.vertex_index_map(boost::const_associative_property_map<std::map<std::size_t, std::size_t> >(index)));
+      else
+        MG::grade_size_field(chain.g, sizes, plain_np.vertex_index_map(boost::make_assoc_property_map(index)));
+    }, thrown);
+    if(thrown)
+      std::cout << "  unexpected error: " << e.what() << "\n";
+    CHECK(!thrown);
+    CHECK(index == index_before);
+    CHECK(h == reference);
+  }
+  // Sizes: a std::map-backed associative_property_map without vertex 3. Boost
+  // offers no way to test a key without reading it, which inserts it (a
+  // documented precondition: such a map holds every vertex); the value read,
+  // 0, is an error that names the vertex, and nothing is written.
+  {
+    std::map<std::size_t, double> h{{0, 0.2}, {1, 1.}, {2, 1.}, {4, 1.}};
+    auto expected_after = h;
+    expected_after[3] = 0.; // what Boost's operator[] inserted
+    bool thrown;
+    const auto e = expect_error([&] {
+      MG::grade_size_field(chain.g, boost::make_assoc_property_map(h), plain_np);
     }, thrown);
     CHECK(thrown);
     CHECK(e.parameter() == "sizes");
     CHECK(e.vertex_index() == 3);
     CHECK(e.position().size() == 2 && e.position()[0] == 0.9 && e.position()[1] == 0);
     CHECK(std::string(e.what()).find("vertex 3 at (0.9") != std::string::npos);
-    CHECK(std::string(e.what()).find("no entry in sizes") != std::string::npos);
-    CHECK(same_map(h, before)); // no key inserted, nothing written
+    CHECK(same_map(h, expected_after)); // nothing written
     // With every key the same map grades as a vector map does.
     h[3] = 1.;
-    const auto r = MG::grade_size_field(chain.g, boost::make_assoc_property_map(h),
-                                        MG::parameters::vertex_point_map(chain.point_map()).gradation_ratio(3.));
+    const auto r = MG::grade_size_field(chain.g, boost::make_assoc_property_map(h), plain_np);
     CHECK(r.modified_vertices == 2 && h.size() == 5);
     CHECK_CLOSE(h[1], 0.2 + 0.3 * std::log(3.), 1e-15);
-  }
-  // Metrics (2D tensors) without vertex 0.
-  {
-    std::map<std::size_t, Eigen::Matrix2d> M;
-    for(std::size_t i = 1; i < 5; ++i)
-      M[i] = diag_2(0.1 * double(i), 0.05);
-    const auto before = M;
-    bool thrown;
-    const auto e = expect_error([&] {
-      MG::grade_metric_field(chain.g, boost::make_assoc_property_map(M), MG::parameters::vertex_point_map(chain.point_map()));
-    }, thrown);
-    CHECK(thrown);
-    CHECK(e.parameter() == "metrics");
-    CHECK(e.vertex_index() == 0);
-    CHECK(e.position().size() == 2 && e.position()[0] == 0);
-    CHECK(same_map(M, before));
-  }
-  // Per-vertex ratios (a const associative map, which would dereference end()) and frozen flags.
-  {
-    std::map<std::size_t, Eigen::Matrix2d> M;
     for(std::size_t i = 0; i < 5; ++i)
+      CHECK(h[i] == reference[i]);
+  }
+  // Complete associative maps for metrics, ratios and frozen flags: read as vector maps are.
+  {
+    std::map<std::size_t, Eigen::Matrix2d> M;
+    std::vector<Eigen::Matrix2d> V;
+    for(std::size_t i = 0; i < 5; ++i) {
       M[i] = diag_2(0.1 + 0.2 * double(i), 0.05);
-    const auto before = M;
-    const std::map<std::size_t, double> ratios{{0, 2.}, {1, 2.}, {3, 2.}, {4, 2.}};
-    bool thrown;
-    auto e = expect_error([&] {
-      MG::grade_metric_field(chain.g, boost::make_assoc_property_map(M),
-                             MG::parameters::vertex_point_map(chain.point_map())
-                               .vertex_gradation_ratio_map(boost::make_assoc_property_map(ratios)));
-    }, thrown);
-    CHECK(thrown);
-    CHECK(e.parameter() == "vertex_gradation_ratio_map");
-    CHECK(e.vertex_index() == 2);
-    CHECK(same_map(M, before));
-    std::map<std::size_t, bool> frozen{{0, true}, {1, false}, {2, false}, {3, false}};
-    const auto frozen_before = frozen;
-    e = expect_error([&] {
-      MG::grade_metric_field(chain.g, boost::make_assoc_property_map(M),
-                             MG::parameters::vertex_point_map(chain.point_map())
-                               .vertex_is_frozen_map(boost::make_assoc_property_map(frozen)));
-    }, thrown);
-    CHECK(thrown);
-    CHECK(e.parameter() == "vertex_is_frozen_map");
-    CHECK(e.vertex_index() == 4);
-    CHECK(same_map(M, before));
-    CHECK(frozen == frozen_before);
-    std::map<std::size_t, double> h{{0, 0.2}, {1, 1.}, {2, 1.}, {3, 1.}, {4, 1.}};
-    const auto h_before = h;
-    e = expect_error([&] {
-      MG::grade_size_field(chain.g, boost::make_assoc_property_map(h),
+      V.push_back(M[i]);
+    }
+    const std::map<std::size_t, double> ratios{{0, 2.}, {1, 2.}, {2, 2.}, {3, 2.}, {4, 2.}};
+    std::map<std::size_t, bool> frozen{{0, true}, {1, false}, {2, false}, {3, false}, {4, false}};
+    MG::grade_metric_field(chain.g, boost::make_assoc_property_map(M),
                            MG::parameters::vertex_point_map(chain.point_map())
+                             .vertex_gradation_ratio_map(boost::make_assoc_property_map(ratios))
                              .vertex_is_frozen_map(boost::make_assoc_property_map(frozen)));
-    }, thrown);
-    CHECK(thrown && e.parameter() == "vertex_is_frozen_map");
-    CHECK(same_map(h, h_before));
-  }
-  // Points: an associative point map without vertex 1 (the index is known, the position is not).
-  {
-    std::map<std::size_t, Point_2> points{{0, Point_2(0, 0)}, {2, Point_2(0.6, 0)}, {3, Point_2(0.9, 0)}, {4, Point_2(1.2, 0)}};
-    const std::size_t keys = points.size();
-    std::vector<double> h{0.2, 1, 1, 1, 1};
-    bool thrown;
-    const auto e = expect_error([&] {
-      MG::grade_size_field(chain.g, boost::make_iterator_property_map(h.begin(), get(boost::vertex_index, chain.g)),
-                           MG::parameters::vertex_point_map(boost::make_assoc_property_map(points)));
-    }, thrown);
-    CHECK(thrown);
-    CHECK(e.parameter() == "vertex_point_map");
-    CHECK(e.vertex_index() == 1);
-    CHECK(e.position().empty());
-    CHECK(points.size() == keys);
-    CHECK(h == std::vector<double>({0.2, 1, 1, 1, 1}));
-  }
-  // A default-constructed associative map (no container) is an error, not a crash.
-  {
-    std::vector<double> h{0.2, 1, 1, 1, 1};
-    bool thrown;
-    const auto e = expect_error([&] {
-      MG::grade_size_field(chain.g, boost::make_iterator_property_map(h.begin(), get(boost::vertex_index, chain.g)),
+    const std::vector<double> ratio_vector(5, 2.);
+    const std::vector<bool> frozen_vector{true, false, false, false, false};
+    MG::grade_metric_field(chain.g, graph_helpers::vector_map(V, chain.g),
                            MG::parameters::vertex_point_map(chain.point_map())
-                             .vertex_gradation_ratio_map(boost::associative_property_map<std::map<std::size_t, double> >()));
-    }, thrown);
-    CHECK(thrown && e.parameter() == "vertex_gradation_ratio_map" && !e.has_vertex());
+                             .vertex_gradation_ratio_map(boost::make_iterator_property_map(ratio_vector.begin(), get(boost::vertex_index, chain.g)))
+                             .vertex_is_frozen_map(boost::make_function_property_map<std::size_t>(
+                               [&](std::size_t i) { return bool(frozen_vector[i]); })));
+    bool same = M.size() == 5;
+    for(std::size_t i = 0; i < 5; ++i)
+      same = same && same_bits(M[i], V[i]);
+    CHECK(same);
   }
+}
+
+TEST_CASE("Medit: a small file declaring a huge count fails with allocations bounded by the file's size")
+{
+  namespace MIO = CGAL::Mesh_gradation::IO;
+  const std::filesystem::path dir =
+    std::filesystem::temp_directory_path() / ("mesh_gradation_robustness_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  // A 2 MB file: its header, a section declaring nearly as many entries as it
+  // has bytes (so the count passes the byte check), one entry, then blank
+  // lines and End. Reserving the declared count would take 8 to 288 bytes per
+  // entry (48 for a 3D tensor).
+  const std::size_t padding = 2000000;
+  struct Case
+  {
+    const char* name;
+    bool is_sol;
+    std::string head;
+    std::string entry;
+  };
+  const std::vector<Case> cases = {
+    {"tensors.sol", true, "MeshVersionFormatted 2\nDimension 3\nSolAtVertices\n@\n1 3\n", "1 0 1 0 0 1\n"},
+    {"sizes.sol", true, "MeshVersionFormatted 2\nDimension 3\nSolAtVertices\n@\n1 1\n", "1\n"},
+    {"vertices.mesh", false, "MeshVersionFormatted 2\nDimension 3\nVertices\n@\n", "0 0 0 0\n"},
+    {"triangles.mesh", false, "MeshVersionFormatted 2\nDimension 3\nVertices\n3\n0 0 0 0\n1 0 0 0\n0 1 0 0\nTriangles\n@\n",
+     "1 2 3 0\n"},
+    {"hexahedra.mesh", false, "MeshVersionFormatted 2\nDimension 3\nHexahedra\n@\n", "1 2 3 4 5 6 7 8 0\n"},
+  };
+  for(const Case& c : cases) {
+    const std::string declared = std::to_string(padding - 100);
+    std::string text = c.head;
+    text.replace(text.find('@'), 1, declared);
+    text += c.entry + std::string(padding, '\n') + "End\n";
+    const std::string path = (dir / c.name).string();
+    {
+      std::ofstream out(path, std::ios::binary);
+      out << text;
+    }
+    bool thrown = false;
+    std::string message;
+    const std::size_t peak = allocation_count::peak_of([&] {
+      try {
+        if(c.is_sol) {
+          MIO::Medit_sol sol;
+          MIO::read_medit_sol(path, sol);
+        } else {
+          MIO::Medit_mesh mesh;
+          MIO::read_medit_mesh(path, mesh);
+        }
+      } catch(const MIO::Medit_parse_error& e) {
+        thrown = true;
+        message = e.what();
+      }
+    });
+    std::cout << "  " << c.name << ": " << text.size() << " bytes declaring " << declared << " entries: peak "
+              << peak << " bytes allocated (" << double(peak) / double(text.size()) << " x the file); " << message
+              << "\n";
+    CHECK(thrown);
+    CHECK(message.find("count larger than its entries") != std::string::npos);
+    // The file's text (once) and at most its size again for the entries
+    // (2.0004 times the file, measured; reserving the declared count took 8
+    // times it for sizes, 48 for 3D tensors and 288 for hexahedra).
+    CHECK(peak <= 3 * text.size());
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("tensors: symmetric within 1e-10 relative (at any scale), positive definite, finite; whole map unchanged")

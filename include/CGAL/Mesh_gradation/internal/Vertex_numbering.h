@@ -4,7 +4,11 @@
 // Maps a vertex descriptor to its number (its position in the graph's vertex
 // enumeration), fast, for the kinds of descriptors meshes use:
 //  - a user's `vertex_index_map`, or an integral descriptor (Surface_mesh,
-//    adjacency_list with vecS, plain indices): a direct table;
+//    adjacency_list with vecS, plain indices): a direct table (an index map
+//    that is one of Boost's associative property maps is not read: a key it
+//    lacks would be inserted into the caller's container, Boost gives no way
+//    to test one without reading it, and such a map is no faster than the
+//    tables below, which are used instead);
 //  - a handle (triangulations, Polyhedron_3, Linear_cell_complex): elements
 //    live in runs of consecutive addresses, found through a hash table of
 //    memory pages (no hashing of a million pointers);
@@ -232,12 +236,19 @@ struct Element_of<D, true>
   typedef std::remove_const_t<std::remove_reference_t<decltype(*std::declval<const D&>())> > type;
 };
 
+template <class Map>
+struct Is_boost_associative_map : std::false_type {};
+template <class C>
+struct Is_boost_associative_map<boost::associative_property_map<C> > : std::true_type {};
+template <class C>
+struct Is_boost_associative_map<boost::const_associative_property_map<C> > : std::true_type {};
+
 /// Descriptor -> number, choosing the fastest table for the descriptor type.
 /// `IndexMap` is `void` when the caller gave no vertex index map.
 template <class VertexDescriptor, class IndexMap = void>
 class Vertex_numbering
 {
-  static constexpr bool use_index_map = !std::is_void<IndexMap>::value;
+  static constexpr bool use_index_map = !std::is_void<IndexMap>::value && !Is_boost_associative_map<IndexMap>::value;
   static constexpr bool use_integer = !use_index_map &&
                                       std::is_convertible<VertexDescriptor, std::size_t>::value &&
                                       !std::is_pointer<VertexDescriptor>::value;
@@ -245,12 +256,20 @@ class Vertex_numbering
                                       Is_handle<VertexDescriptor>::value;
 
   typedef std::conditional_t<use_index_map, IndexMap, int> Index_map_or_nothing;
+  typedef std::conditional_t<std::is_void<IndexMap>::value, int, IndexMap> Given_index_map;
+  static Index_map_or_nothing kept(const Given_index_map& index_map)
+  {
+    if constexpr(use_index_map)
+      return index_map;
+    else
+      return (void)index_map, 0;
+  }
 
   typedef typename Element_of<VertexDescriptor, use_address>::type Element;
 
 public:
   Vertex_numbering() = default;
-  explicit Vertex_numbering(const Index_map_or_nothing& index_map) : index_map_(index_map) {}
+  explicit Vertex_numbering(const Given_index_map& index_map) : index_map_(kept(index_map)) {}
 
   void insert(const VertexDescriptor& v, std::uint32_t number)
   {
@@ -287,7 +306,7 @@ public:
       return duplicate_;
   }
 
-  /// True if keys come from the caller's vertex_index_map.
+  /// True if keys come from the caller's vertex_index_map (given, and not associative).
   static constexpr bool uses_index_map() { return use_index_map; }
 
   /// The number of `v`, or no_number. Several threads can search at once.

@@ -21,7 +21,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <functional>
 #include <iterator>
 #include <string>
@@ -82,109 +81,34 @@ bool validation_enabled(const NamedParameters& np)
 // ---------------------------------------------------------------- associative maps
 //
 // Reading a `boost::associative_property_map` at a missing key inserts a
-// value-initialised entry into the caller's container (std::map::operator[]):
-// the caller's map would change, and the gradation would read 0 (or an
-// uninitialised Eigen matrix). A `boost::const_associative_property_map`
-// dereferences `end()`. Both are detected before anything is read: the
-// container is reached through the map's only member (both classes are
-// standard-layout, so the object and that pointer are pointer-interconvertible).
+// value-initialised entry into the caller's container (std::map::operator[]),
+// and a `boost::const_associative_property_map` dereferences `end()`. Neither
+// class offers a way to test a key without reading it (the container is a
+// private member), so a field, ratio, frozen-flag or point map given as one
+// must hold every vertex: a documented precondition (user manual, section
+// MGErrors). What reading a missing key gives is then checked as any value is
+// (a size or a ratio of 0 is an error). A `vertex_index_map` given as one is
+// not read at all (Vertex_numbering.h), since it only speeds up lookups.
 
-template <class Map>
-struct Associative_map_container
-{
-  static constexpr bool value = false;
-};
-template <class C>
-struct Associative_map_container<boost::associative_property_map<C> >
-{
-  static constexpr bool value = std::is_standard_layout<boost::associative_property_map<C> >::value &&
-                                sizeof(boost::associative_property_map<C>) == sizeof(C*);
-  static const C* container(const boost::associative_property_map<C>& map)
-  {
-    C* c;
-    std::memcpy(static_cast<void*>(&c), static_cast<const void*>(&map), sizeof(C*));
-    return c;
-  }
-};
-template <class C>
-struct Associative_map_container<boost::const_associative_property_map<C> >
-{
-  static constexpr bool value = std::is_standard_layout<boost::const_associative_property_map<C> >::value &&
-                                sizeof(boost::const_associative_property_map<C>) == sizeof(const C*);
-  static const C* container(const boost::const_associative_property_map<C>& map)
-  {
-    const C* c;
-    std::memcpy(static_cast<void*>(&c), static_cast<const void*>(&map), sizeof(const C*));
-    return c;
-  }
-};
-
-/// Throws if `map` is an associative property map that lacks one of `vertices`.
-/// `position_of(i)` gives the coordinates of the i-th vertex, or an empty vector.
+/// The keys of an associative per-vertex map: not checked (see above); kept
+/// as the one place that says so, where the entry points would check them.
 template <class Map, class Vertices, class PositionOf>
 void check_keys_present(const Map& map, const Vertices& vertices, const char* parameter,
                         const char* function_name, const PositionOf& position_of)
 {
-  if constexpr(Associative_map_container<Map>::value) {
-    const auto* c = Associative_map_container<Map>::container(map);
-    if(c == nullptr)
-      throw Invalid_input_error(std::string(function_name) + ": " + parameter +
-                                  " is a default-constructed associative property map (no container)",
-                                parameter);
-    std::size_t i = 0;
-    for(const auto& v : vertices) {
-      if(c->find(v) == c->end()) {
-        const std::vector<double> xyz = position_of(i);
-        std::string where = "vertex " + std::to_string(i);
-        if(!xyz.empty()) {
-          where += " at (";
-          for(std::size_t k = 0; k < xyz.size(); ++k)
-            where += (k ? ", " : "") + describe_value(xyz[k]);
-          where += ")";
-        }
-        throw Invalid_input_error(std::string(function_name) + ": " + where + " has no entry in " + parameter +
-                                    " (an associative property map must hold every vertex; reading a missing "
-                                    "key would insert one into the caller's container)",
-                                  parameter, i, xyz);
-      }
-      ++i;
-    }
-  } else {
-    (void)map, (void)vertices, (void)parameter, (void)function_name, (void)position_of;
-  }
+  (void)map, (void)vertices, (void)parameter, (void)function_name, (void)position_of;
 }
 
-/// The same for a per-vertex map, once the snapshot is taken (positions
-/// known), in the graph's order.
 template <class Snapshot, class Map>
 void check_keys_present(const Snapshot& s, const Map& map, const char* parameter, const char* function_name)
 {
-  if constexpr(Associative_map_container<Map>::value) {
-    const Mapped_vector<std::uint32_t> order = s.graph_order();
-    const auto at = [&](std::size_t i) { return order.empty() ? i : std::size_t(order[i]); };
-    Mapped_vector<typename Snapshot::vertex_descriptor> vertices;
-    if(!order.empty())
-      for(const std::uint32_t i : order)
-        vertices.push_back(s.vertices[i]);
-    check_keys_present(map, order.empty() ? s.vertices : vertices, parameter, function_name, [&](std::size_t i) {
-      return std::vector<double>(s.graph.position[at(i)].begin(), s.graph.position[at(i)].end());
-    });
-  } else {
-    (void)s, (void)map, (void)parameter, (void)function_name;
-  }
+  (void)s, (void)map, (void)parameter, (void)function_name;
 }
 
-/// The point map, before the snapshot reads it (no position is known yet).
 template <class Graph, class NamedParameters>
 void check_point_map_keys(const Graph& g, const NamedParameters& np, const char* function_name)
 {
-  typedef Graph_parameters<Graph, NamedParameters> Parameters;
-  typedef decltype(Parameters::vertex_point_map(g, np)) Vertex_point_map;
-  if constexpr(Associative_map_container<std::decay_t<Vertex_point_map> >::value)
-    check_keys_present(Parameters::vertex_point_map(g, np), Parameters::Traits::vertices(g), "vertex_point_map",
-                       function_name, [](std::size_t) { return std::vector<double>(); });
-  else
-    (void)g, (void)np, (void)function_name;
+  (void)g, (void)np, (void)function_name;
 }
 
 /// A ratio parameter, checked: finite and > 1.
