@@ -2,14 +2,21 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Mesh_3 on a polyhedral domain (CGAL's elephant) with a steep sizing
-// function, small near one point and large elsewhere:
+// function, small near a feature and large elsewhere:
 // once with the raw function, once with the graded field built from it
 // (Graded_sizing_field_3 on an adaptive sample of the bounding box). Prints the
 // number of cells, the dihedral angles and the time of each.
-// The feature is a point inside the body: its centroid.
+// The feature is, by default, a layer: the horizontal plane through the
+// centroid of the vertices, which cuts the body, the legs and the trunk, so
+// that a large part of the volume and of the surface is in transition; there
+// the raw function asks for sizes that jump faster than good tetrahedra can
+// follow, and the graded field shows what grading buys. A point feature at the
+// centroid (`point`) lies inside the body, away from the surface, and shows
+// little difference.
 //
 // Usage: mesh_3_graded_sizing [file.off = data/elephant.off] [gamma0 = 1.5]
-//                             [h_min h_max facet_distance, relative to the bounding box diagonal]
+//                             [h_min h_max facet_distance, relative to the bounding box diagonal,
+//                              = 0.006 0.08 0.003] [plane | point = plane]
 
 #include "point_feature_size.h"
 
@@ -114,13 +121,14 @@ int main(int argc, char** argv)
     cx += p->x(), cy += p->y(), cz += p->z();
   const double count = double(polyhedron.size_of_vertices());
   const Point_3 center(cx / count, cy / count, cz / count);
-  const bool plane = argc > 6 && std::string(argv[6]) == "plane";
-  const double h_min = argc > 3 ? std::stod(argv[3]) : 0.004, h_max = argc > 4 ? std::stod(argv[4]) : 0.06;
-  const double distance = (argc > 5 ? std::stod(argv[5]) : 0.002) * diagonal;
+  const bool plane = !(argc > 6 && std::string(argv[6]) == "point");
+  const double h_min = argc > 3 ? std::stod(argv[3]) : 0.006, h_max = argc > 4 ? std::stod(argv[4]) : 0.08;
+  const double distance = (argc > 5 ? std::stod(argv[5]) : 0.003) * diagonal;
   const Point_feature_size raw{center, plane ? K::Vector_3(0, 0, 1) : CGAL::NULL_VECTOR, h_min * diagonal, h_max * diagonal, 2.};
 
   // The graded field: the raw function sampled adaptively in the (slightly
-  // enlarged) bounding box, graded with gamma0.
+  // enlarged) bounding box, graded with gamma0. It keeps the raw function and
+  // never answers more than it, also at the plane, which falls between samples.
   const double margin = 0.02 * diagonal;
   const CGAL::Bbox_3 sampled(box.xmin() - margin, box.ymin() - margin, box.zmin() - margin, box.xmax() + margin,
                              box.ymax() + margin, box.zmax() + margin);
@@ -129,8 +137,9 @@ int main(int argc, char** argv)
     MG::make_graded_sizing_field_3<K>(sampled, raw, MG::parameters::gradation_ratio(gamma0));
   const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  std::cout << file << ": " << polyhedron.size_of_vertices() << " vertices; sizes from " << raw.h_min << " at the centroid "
-            << "to " << raw.h_max << ", slope " << raw.slope << "\n"
+  std::cout << file << ": " << polyhedron.size_of_vertices() << " vertices; sizes from " << raw.h_min << " at the "
+            << (plane ? "plane z = " + std::to_string(center.z()) : std::string("centroid")) << " to " << raw.h_max
+            << ", slope " << raw.slope << "\n"
             << "graded field: " << graded.background().number_of_vertices() << " background vertices, "
             << graded.report().modified_vertices << " sizes reduced (gamma0 = " << gamma0 << "), built in " << build
             << " s\n\n"

@@ -66,8 +66,8 @@ When the field knows the function it grades (built by
 the answer is the smaller of that interpolation and the function at the point:
 never coarser than the function anywhere, also between samples, where a sharp
 minimum of the function (a feature) that falls between them would otherwise be
-interpolated over (1.9 times the smallest size at a plane feature, with the
-default sampling). Where the function is the smaller, the answer follows it,
+interpolated over (1.4 times the smallest size at a plane feature and 2.5
+times at a point feature, in the tests). Where the function is the smaller, the answer follows it,
 so it is graded at the samples and wherever the interpolation is the smaller.
 The function is then called at every query, from the mesher's threads under
 `CGAL::Parallel_tag`.
