@@ -15,15 +15,21 @@ mesh_gradation_test(test_metric_field)
 mesh_gradation_test(test_seed_examples)
 mesh_gradation_test(test_gradation_laws)
 find_package(Threads REQUIRED)
-# The graded fields, and Mesh_3 meshing with them (apart: Mesh_3 makes that
-# translation unit the heavier one, and together they took 5 GB to compile).
+# The graded fields, and Mesh_3 meshing with them, sequential and parallel:
+# three translation units (in one they took 5.3 GB to compile, and the two
+# Mesh_3 cases together 4.1 GB).
 mesh_gradation_test(test_sizing_fields Threads::Threads)
+mesh_gradation_test(test_sizing_fields_mesh_3 Threads::Threads)
 if(TARGET CGAL::TBB_support)
-  mesh_gradation_test(test_sizing_fields_mesh_3 Threads::Threads CGAL::TBB_support)
+  add_executable(test_sizing_fields_mesh_3_parallel test_sizing_fields_mesh_3.cpp)
+  target_link_libraries(test_sizing_fields_mesh_3_parallel PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags
+                                                                   Threads::Threads CGAL::TBB_support)
+  target_compile_definitions(test_sizing_fields_mesh_3_parallel PRIVATE MESH_GRADATION_TEST_PARALLEL_MESH_3
+                                                                        MESH_GRADATION_DATA_DIR="${MESH_GRADATION_DATA_DIR}")
+  add_test(NAME test_sizing_fields_mesh_3_parallel COMMAND test_sizing_fields_mesh_3_parallel)
+  set_property(GLOBAL APPEND PROPERTY MESH_GRADATION_TEST_TARGETS test_sizing_fields_mesh_3_parallel)
   # The parallel traversal (CGAL::Parallel_tag) needs TBB.
   mesh_gradation_test(test_parallel CGAL::TBB_support)
-else()
-  mesh_gradation_test(test_sizing_fields_mesh_3 Threads::Threads)
 endif()
 
 # Medit and VTU files, and the command-line tool run on test/data (when the examples are built).

@@ -1,9 +1,10 @@
 // Copyright (c) 2026 The Mesh_gradation authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Mesh_3 meshing a sphere with a Graded_sizing_field_3, sequential and with
-// Parallel_tag: its edges follow the graded sizes. (Apart from the field's own
-// tests, test_sizing_fields.cpp: Mesh_3 makes this the heavier translation unit.)
+// Mesh_3 meshing a sphere with a Graded_sizing_field_3, sequential or (with
+// MESH_GRADATION_TEST_PARALLEL_MESH_3) with Parallel_tag: its edges follow the
+// graded sizes. (Apart from the field's own tests, test_sizing_fields.cpp:
+// Mesh_3 makes these the heavier translation units.)
 
 #include "test_harness.h"
 
@@ -158,12 +159,14 @@ void mesh_sphere_with_graded_field()
 
 } // namespace
 
+// One Mesh_3 instantiation per executable (test/CMakeLists.txt builds this
+// file twice): both in one translation unit took 4.1 GB to compile.
+#ifndef MESH_GRADATION_TEST_PARALLEL_MESH_3
 TEST_CASE("Mesh_3 meshes a sphere with the graded field: edge lengths follow the graded sizes")
 {
   mesh_sphere_with_graded_field<CGAL::Sequential_tag>();
 }
-
-#ifdef CGAL_LINKED_WITH_TBB
+#else
 TEST_CASE("parallel Mesh_3 (Parallel_tag) queries the graded field from several threads: the same bounds hold")
 {
   mesh_sphere_with_graded_field<CGAL::Parallel_tag>();
