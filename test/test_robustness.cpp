@@ -7,7 +7,9 @@
 // coordinates, zero-length edges, disconnected graphs, isolated vertices, a
 // single vertex, an empty graph), each checked against the ALGORITHM.md
 // section 6 invariants; termination of the literal mode, determinism, and the
-// dependence of tensor results on the vertex order.
+// dependence of tensor results on the vertex order. Also: associative maps
+// (an associative vertex_index_map is not read), and the Medit readers'
+// allocations for a small file declaring a huge count (operator new counted).
 
 #include "test_harness.h"
 #include "tensor_helpers.h"

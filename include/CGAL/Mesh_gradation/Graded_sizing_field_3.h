@@ -70,7 +70,8 @@ interpolated over (1.4 times the smallest size at a plane feature and 2.5
 times at a point feature, in the tests). Where the function is the smaller, the answer follows it,
 so it is graded at the samples and wherever the interpolation is the smaller.
 The function is then called at every query, from the mesher's threads under
-`CGAL::Parallel_tag`.
+`CGAL::Parallel_tag`; for an expensive function, a field built from samples
+alone answers at the cost of the interpolation only, without that bound.
 
 Every answer is a function of the point alone, the same bits on every thread
 and after any earlier query: queries locate the point starting from the cell
