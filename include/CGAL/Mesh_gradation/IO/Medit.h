@@ -45,6 +45,8 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstddef>
@@ -127,7 +129,20 @@ public:
     std::ifstream in(file_name, std::ios::binary);
     if(!in)
       throw Medit_parse_error(file_name, 0, "cannot open the file (missing or unreadable)");
-    data_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    // In one allocation of the file's size where it has one (growing a string
+    // from an input iterator peaks at about three times the file).
+    in.seekg(0, std::ios::end);
+    const std::streamoff size = in.tellg();
+    in.seekg(0, std::ios::beg);
+    if(size > 0 && in) {
+      data_.resize(std::size_t(size));
+      in.read(&data_[0], size);
+      data_.resize(std::size_t(in.gcount()));
+      in.clear(in.rdstate() & ~(std::ios::failbit | std::ios::eofbit));
+    } else {
+      in.clear();
+      data_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
     if(in.bad())
       throw Medit_parse_error(file_name, 0, "read error");
     refuse_binary_content();
@@ -210,8 +225,9 @@ public:
   }
 
   /// A section's entry count. Each entry takes at least one byte, so a count
-  /// above the number of bytes left is refused before anything is allocated
-  /// for it (a fuzzed count of 9e8 vertices asked for 2.6 GB).
+  /// above the number of bytes left is refused at once (a fuzzed count of 9e8
+  /// vertices). A count below it may still be far more than the entries that
+  /// follow: nothing is allocated from the count alone (see room_for()).
   std::size_t count(const std::string& section)
   {
     const long long n = integer("the number of entries of " + section);
@@ -221,6 +237,16 @@ public:
       fail(last_line_, "the count of " + section + " (" + std::to_string(n) + ") is larger than the rest of the file can hold"
                        " (truncated file?)");
     return std::size_t(n);
+  }
+
+  /// How many of `wanted` objects of `object_size` bytes to reserve: no more
+  /// than would take the bytes left in the file, which they are read from; the
+  /// storage grows past that only with the entries actually read. (Reserving
+  /// the declared count allocated 48 times a 40 MB file that declared 4e7
+  /// tensors, 1.9 GB, before its parse error.)
+  std::size_t room_for(std::size_t wanted, std::size_t object_size) const
+  {
+    return (std::min)(wanted, (data_.size() - pos_) / object_size);
   }
 
   /// A vertex index of the file (from 1), checked against `n` and returned from 0.
@@ -332,17 +358,19 @@ void read_elements(Medit_tokenizer& in, const std::string& section, std::size_t 
                    std::vector<Medit_element<N> >& elements)
 {
   const std::size_t n = in.count(section);
-  elements.resize(n);
+  elements.reserve(in.room_for(n, sizeof(Medit_element<N>)));
   for(std::size_t i = 0; i < n; ++i) {
     const std::string what = section + " entry " + std::to_string(i + 1) + " of " + std::to_string(n);
+    Medit_element<N> e;
     for(std::size_t k = 0; k < N; ++k) {
-      elements[i].vertices[k] = in.vertex_index(number_of_vertices, what);
+      e.vertices[k] = in.vertex_index(number_of_vertices, what);
       for(std::size_t j = 0; j < k; ++j)
-        if(elements[i].vertices[j] == elements[i].vertices[k])
-          in.fail(in.line(), "vertex " + std::to_string(elements[i].vertices[k] + 1) + " appears twice in " + what +
+        if(e.vertices[j] == e.vertices[k])
+          in.fail(in.line(), "vertex " + std::to_string(e.vertices[k] + 1) + " appears twice in " + what +
                                " (a degenerate element)");
     }
-    elements[i].reference = long(in.integer("the reference of " + what));
+    e.reference = long(in.integer("the reference of " + what));
+    elements.push_back(e);
   }
 }
 
@@ -472,13 +500,15 @@ inline void read_medit_mesh(const std::string& file_name, Medit_mesh& mesh)
       if(dimension == 0)
         in.fail(t.line, "Vertices before Dimension");
       const std::size_t n = in.count("Vertices");
-      m.points.assign(n, {0., 0., 0.});
-      m.point_references.assign(n, 0);
+      m.points.reserve(in.room_for(n, sizeof(m.points[0]) + sizeof(m.point_references[0])));
+      m.point_references.reserve(m.points.capacity());
       for(std::size_t i = 0; i < n; ++i) {
         const std::string what = "vertex " + std::to_string(i + 1) + " of " + std::to_string(n);
+        std::array<double, 3> xyz{0., 0., 0.};
         for(int k = 0; k < dimension; ++k)
-          m.points[i][k] = in.real("a coordinate of " + what);
-        m.point_references[i] = long(in.integer("the reference of " + what));
+          xyz[std::size_t(k)] = in.real("a coordinate of " + what);
+        m.points.push_back(xyz);
+        m.point_references.push_back(long(in.integer("the reference of " + what)));
       }
     } else if(t.text == "Edges") {
       once(has_edges);
@@ -510,7 +540,7 @@ inline void read_medit_mesh(const std::string& file_name, Medit_mesh& mesh)
       s.keyword = t.text;
       s.count = in.count(t.text);
       s.tokens_per_entry = width;
-      s.tokens.reserve(s.count * width);
+      s.tokens.reserve(in.room_for(s.count * width, sizeof(std::string)));
       for(std::size_t i = 0; i < s.count * width; ++i) {
         internal::Medit_token v = in.require("an entry of " + s.keyword);
         if(!internal::is_number_like(v.text))
@@ -577,7 +607,7 @@ inline void read_medit_sol(const std::string& file_name, const Medit_mesh* mesh,
     s.type = type == 1 ? Medit_sol_type::scalar : Medit_sol_type::tensor;
     s.dimension = dimension;
     const std::size_t k = s.components();
-    s.values.resize(n * k);
+    s.values.reserve(in.room_for(n * k, sizeof(double)));
     // One vertex per line, as every writer of the format does: a line with too
     // few or too many values is reported at that line, not where the shift shows.
     const std::string entry = k == 1 ? "a size" : "a tensor of " + std::to_string(k) + " components";
@@ -587,7 +617,7 @@ inline void read_medit_sol(const std::string& file_name, const Medit_mesh* mesh,
       std::size_t first_line = 0;
       for(std::size_t c = 0; c < k; ++c) {
         std::size_t line = 0;
-        s.values[i * k + c] = in.real("a value of " + what, &line);
+        s.values.push_back(in.real("a value of " + what, &line));
         if(c == 0) {
           first_line = line;
           if(i > 0 && line == previous_line)
