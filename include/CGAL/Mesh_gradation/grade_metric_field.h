@@ -47,12 +47,12 @@ sizes and the anisotropy.
 The per-edge law (by default the seed paper's, `Seed_gradation_law`, section \ref MGSeedLaw)
 is applied to every edge, and again to the edges of every vertex that changes, until no
 edge needs a change or the visit cap is reached. The processing order is part of the
-result and is fixed by the vertex numbering alone (edges sorted by (smaller, larger)
-vertex number, then first in, first out; section \ref MGTraversal): the same input gives
-the same output, bit for bit, whatever the order in which the mesh lists its edges and
-wherever its elements live in memory. The numbering follows
-`Gradation_graph_traits<Graph>::vertices(g)`: for a triangulation that order reflects its
-history of insertions and removals. Along every pair of directions the seed law compares
+result and is fixed by the points alone (vertices numbered along a Hilbert curve of their
+points, passes along four diagonal directions, forwards and backwards; section
+\ref MGTraversal): the same input gives the same output, bit for bit, whatever the order
+in which the mesh lists its vertices and edges and wherever its elements live in memory
+(vertices at equal points are ordered by their position in
+`Gradation_graph_traits<Graph>::vertices(g)`). Along every pair of directions the seed law compares
 on an edge, a converged result satisfies \f$ |h_p - h_q| \le L \ln\gamma_0 \f$ (up to the
 change tolerance \f$ 10^{-12} \f$, relative), except where the reduction would fall on a
 frozen vertex; in the default mode no directional size ever grows.
@@ -165,7 +165,7 @@ by axis, by the algorithm of `grade_size_field()` (section \ref MGDiagonal): the
   \cgalParamNBegin{changed_vertices}
     \cgalParamDescription{local regrading (the seed paper's footnote 2): the vertices whose
       tensors changed since the field was graded with the same law and parameters. Only their
-      edges start in the queue (in canonical order); what their changes imply then propagates
+      edges start dirty (then swept as in a full grading); what their changes imply then propagates
       as usual (section \ref MGLocal)}
     \cgalParamType{a range of vertex descriptors (any order, repeats allowed)}
     \cgalParamDefault{every vertex (a full grading)}
