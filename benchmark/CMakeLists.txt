@@ -24,6 +24,11 @@ add_executable(bench_baselines bench_baselines.cpp)
 target_include_directories(bench_baselines PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 target_link_libraries(bench_baselines PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
 
+# The general traversal of tensor fields, on cubes, Delaunay and Mesh_3 meshes (TBB for --threads > 1).
+add_executable(bench_traversal bench_traversal.cpp)
+target_include_directories(bench_traversal PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+target_link_libraries(bench_traversal PRIVATE CGAL::Mesh_gradation $<TARGET_NAME_IF_EXISTS:CGAL::TBB_support> mesh_gradation_project_flags)
+
 # The parallel traversal against the serial one (needs TBB).
 if(TARGET CGAL::TBB_support)
   add_executable(bench_parallel bench_parallel.cpp)
