@@ -27,8 +27,10 @@
 // inside a tbb::task_arena of T threads.
 //
 // One line per case: median (min-max) of --runs calls, each on a fresh copy of
-// the field; edge visits per edge; ns per visit (the whole call's median over
-// its visits); modified vertices; converged; the peak memory beyond the input
+// the field, and the median of their processor times (all threads: on a shared
+// machine it counts the work done, not the waiting); edge visits per edge; ns
+// per visit (the whole call's processor time over its visits, so the snapshot
+// is in it); modified vertices; converged; the peak memory beyond the input
 // (VmHWM over the resident size just before the call, after malloc_trim, the
 // largest over the runs) in bytes per vertex and per edge; and a 64-bit hash of
 // the output tensors' bits, the same for every run, else "runs differ".
@@ -68,6 +70,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -373,9 +376,17 @@ MG::Gradation_report grade(const Edge_list_mesh& mesh, std::vector<Metric>& fiel
   return MG::grade_metric_field(mesh, map, np);
 }
 
+/// The processor time of the process, all threads, in seconds.
+double processor_seconds()
+{
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
 struct Result
 {
-  Timing time;
+  Timing time, processor;
   MG::Gradation_report report;
   double extra_mib = 0;
   std::uint64_t checksum = 0;
@@ -387,14 +398,16 @@ Result run_case(const Edge_list_mesh& mesh, const std::vector<Metric>& input, in
                 const NamedParameters& np)
 {
   Result result;
-  std::vector<double> times;
+  std::vector<double> times, processor;
   std::vector<Metric> field;
   for(int r = 0; r < runs; ++r) {
     field = input;
     const Memory_phase memory;
+    const double processor_start = processor_seconds();
     const auto start = Clock::now();
     result.report = grade(mesh, field, threads, np);
     times.push_back(seconds_since(start));
+    processor.push_back(processor_seconds() - processor_start);
     result.extra_mib = (std::max)(result.extra_mib, memory.extra());
     const std::uint64_t hash = checksum(field);
     if(r > 0 && hash != result.checksum)
@@ -402,14 +415,15 @@ Result run_case(const Edge_list_mesh& mesh, const std::vector<Metric>& input, in
     result.checksum = hash;
   }
   result.time = Timing(times);
+  result.processor = Timing(processor);
   return result;
 }
 
 void print_header()
 {
-  std::printf("| mesh | vertices | edges | field | law | threads | median s (min-max) | visits/edge | ns/visit "
-              "| modified vertices | converged | extra B/vertex | extra B/edge | checksum |\n"
-              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| mesh | vertices | edges | field | law | threads | median s (min-max) | CPU s | visits/edge "
+              "| ns/visit (CPU) | modified vertices | converged | extra B/vertex | extra B/edge | checksum |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::fflush(stdout);
 }
 
@@ -422,9 +436,9 @@ void print_row(const std::string& mesh, const std::string& field, const std::str
   char hash[40];
   std::snprintf(hash, sizeof hash, "%016llx%s", static_cast<unsigned long long>(r.checksum),
                 r.runs_agree ? "" : " runs differ");
-  std::printf("| %s | %.0f | %.0f | %s | %s | %d | %.3f (%.3f-%.3f) | %.2f | %.1f | %zu | %s | %.0f | %.1f | %s |\n",
+  std::printf("| %s | %.0f | %.0f | %s | %s | %d | %.3f (%.3f-%.3f) | %.3f | %.2f | %.1f | %zu | %s | %.0f | %.1f | %s |\n",
               mesh.c_str(), n, m, field.c_str(), law.c_str(), threads, r.time.median, r.time.min, r.time.max,
-              m > 0 ? visits / m : 0., visits > 0 ? 1e9 * r.time.median / visits : 0., r.report.modified_vertices,
+              r.processor.median, m > 0 ? visits / m : 0., visits > 0 ? 1e9 * r.processor.median / visits : 0., r.report.modified_vertices,
               r.report.converged ? "yes" : "NO", n > 0 ? extra_bytes / n : 0., m > 0 ? extra_bytes / m : 0., hash);
   std::fflush(stdout);
 }
