@@ -18,13 +18,15 @@
 #   --cache DIR     where the Delaunay and Mesh_3 meshes are kept (default ./bench_traversal_cache);
 #                   both versions then grade the same mesh
 #   --raw FILE      also keep every process's output in FILE
-# Run the two versions' processes one at a time on an otherwise idle machine if
-# possible; each case line is run by P processes of each version in turn.
+# Run it from the repository's root (the Mesh_3 case reads data/elephant.off).
+# One process runs at a time; each case line is run by P processes of each
+# version in turn. On a shared machine compare the CPU columns: the wall times
+# count the waiting for a core.
 
 set -eu
 
 usage() {
-  sed -n '12,23p' "$0" >&2
+  sed -n '11,24p' "$0" >&2
   exit 2
 }
 
