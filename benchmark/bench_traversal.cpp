@@ -24,7 +24,8 @@
 //                min(0.1, 0.002 + 2 |r - 0.3|) along the radial direction, 0.1 across.
 // Laws (--laws): seed (the default law), physical (Physical_space_gradation_law).
 // Threads (--threads): 1 is the Sequential_tag call; T > 1 the Parallel_tag call
-// inside a tbb::task_arena of T threads.
+// inside a tbb::task_arena of T threads; 1p the Parallel_tag call on one thread
+// (its result should be the same as on T threads; the sequential one may differ).
 //
 // One line per case: median (min-max) of --runs calls, each on a fresh copy of
 // the field, and the median of their processor times (all threads: on a shared
@@ -37,7 +38,7 @@
 //
 // Usage: bench_traversal [--mesh cube:40,delaunay:100000,mesh3:data/elephant.off:0.0022]
 //                        [--fields ex1rot,ellipsoids,shell] [--laws seed,physical]
-//                        [--threads 1,2] [--gamma 1.5] [--runs 3] [--seed S] [--cache DIR]
+//                        [--threads 1,1p,2] [--gamma 1.5] [--runs 3] [--seed S] [--cache DIR]
 //                        [--no-header]
 
 #include "edge_list_mesh.h"
@@ -85,12 +86,20 @@ using namespace measurement;
 
 namespace {
 
+/// How a case runs: the sequential call, or the parallel one on `count` threads.
+struct Threads
+{
+  int count = 1;
+  bool parallel = false;
+  std::string label() const { return std::to_string(count) + (parallel && count == 1 ? "p" : ""); }
+};
+
 struct Options
 {
   std::vector<std::string> meshes{"cube:40"};
   std::vector<std::string> fields{"ex1rot", "ellipsoids", "shell"};
   std::vector<std::string> laws{"seed"};
-  std::vector<int> threads{1};
+  std::vector<Threads> threads{Threads()};
   double gamma0 = 1.5;
   int runs = 3;
   unsigned seed = 20261214; // bench_parallel's
@@ -114,7 +123,7 @@ std::vector<std::string> split(const std::string& value)
   std::fprintf(stderr,
                "%s: %s\n"
                "usage: %s [--mesh cube:N,delaunay:P,mesh3:FILE.off:SIZE] [--fields ex1rot,ellipsoids,shell]\n"
-               "          [--laws seed,physical] [--threads 1,2] [--gamma 1.5] [--runs 3] [--seed S]\n"
+               "          [--laws seed,physical] [--threads 1,1p,2] [--gamma 1.5] [--runs 3] [--seed S]\n"
                "          [--cache DIR] [--no-header]\n",
                program, problem.c_str(), program);
   std::exit(2);
@@ -145,8 +154,14 @@ Options parse(int argc, char** argv)
       o.laws = split(value);
     else if(a == "--threads") {
       o.threads.clear();
-      for(double t : parse_list(value))
-        o.threads.push_back(int(t));
+      for(const std::string& t : split(value)) {
+        Threads threads;
+        threads.count = std::atoi(t.c_str());
+        threads.parallel = threads.count > 1 || t == "1p";
+        if(threads.label() != t)
+          usage(argv[0], "bad --threads value " + t + " (1, 1p, 2, ...)");
+        o.threads.push_back(threads);
+      }
     } else if(a == "--gamma")
       o.gamma0 = std::atof(value.c_str());
     else if(a == "--runs")
@@ -168,11 +183,11 @@ Options parse(int argc, char** argv)
   for(const std::string& l : o.laws)
     if(l != "seed" && l != "physical")
       usage(argv[0], "unknown law " + l);
-  for(int t : o.threads) {
-    if(t < 1)
+  for(const Threads& t : o.threads) {
+    if(t.count < 1)
       usage(argv[0], "--threads must be at least 1");
 #ifndef CGAL_LINKED_WITH_TBB
-    if(t > 1)
+    if(t.parallel)
       usage(argv[0], "built without TBB: --threads 1 only");
 #endif
   }
@@ -361,14 +376,14 @@ std::uint64_t checksum(const std::vector<Metric>& M)
 // ---------------------------------------------------------------------------
 
 template <class NamedParameters>
-MG::Gradation_report grade(const Edge_list_mesh& mesh, std::vector<Metric>& field, int threads,
+MG::Gradation_report grade(const Edge_list_mesh& mesh, std::vector<Metric>& field, const Threads& threads,
                            const NamedParameters& np)
 {
   const auto map = boost::make_iterator_property_map(field.begin(), boost::typed_identity_property_map<std::size_t>());
 #ifdef CGAL_LINKED_WITH_TBB
-  if(threads > 1) {
+  if(threads.parallel) {
     MG::Gradation_report report;
-    tbb::task_arena(threads).execute([&] { report = MG::grade_metric_field<CGAL::Parallel_tag>(mesh, map, np); });
+    tbb::task_arena(threads.count).execute([&] { report = MG::grade_metric_field<CGAL::Parallel_tag>(mesh, map, np); });
     return report;
   }
 #endif
@@ -394,7 +409,7 @@ struct Result
 };
 
 template <class NamedParameters>
-Result run_case(const Edge_list_mesh& mesh, const std::vector<Metric>& input, int threads, int runs,
+Result run_case(const Edge_list_mesh& mesh, const std::vector<Metric>& input, const Threads& threads, int runs,
                 const NamedParameters& np)
 {
   Result result;
@@ -427,7 +442,7 @@ void print_header()
   std::fflush(stdout);
 }
 
-void print_row(const std::string& mesh, const std::string& field, const std::string& law, int threads,
+void print_row(const std::string& mesh, const std::string& field, const std::string& law, const Threads& threads,
                const Result& r)
 {
   const double n = double(r.report.number_of_vertices), m = double(r.report.number_of_edges);
@@ -436,8 +451,8 @@ void print_row(const std::string& mesh, const std::string& field, const std::str
   char hash[40];
   std::snprintf(hash, sizeof hash, "%016llx%s", static_cast<unsigned long long>(r.checksum),
                 r.runs_agree ? "" : " runs differ");
-  std::printf("| %s | %.0f | %.0f | %s | %s | %d | %.3f (%.3f-%.3f) | %.3f | %.2f | %.1f | %zu | %s | %.0f | %.1f | %s |\n",
-              mesh.c_str(), n, m, field.c_str(), law.c_str(), threads, r.time.median, r.time.min, r.time.max,
+  std::printf("| %s | %.0f | %.0f | %s | %s | %s | %.3f (%.3f-%.3f) | %.3f | %.2f | %.1f | %zu | %s | %.0f | %.1f | %s |\n",
+              mesh.c_str(), n, m, field.c_str(), law.c_str(), threads.label().c_str(), r.time.median, r.time.min, r.time.max,
               r.processor.median, m > 0 ? visits / m : 0., visits > 0 ? 1e9 * r.processor.median / visits : 0., r.report.modified_vertices,
               r.report.converged ? "yes" : "NO", n > 0 ? extra_bytes / n : 0., m > 0 ? extra_bytes / m : 0., hash);
   std::fflush(stdout);
@@ -465,7 +480,7 @@ int main(int argc, char** argv)
                                         : f == "ellipsoids" ? ellipsoid_field(x.size(), o.seed)
                                                             : shell_field(x);
       for(const std::string& law : o.laws)
-        for(int threads : o.threads) {
+        for(const Threads& threads : o.threads) {
           const auto seed_law = MG::parameters::gradation_ratio(o.gamma0);
           const Result r =
             law == "seed"

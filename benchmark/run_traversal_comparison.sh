@@ -69,7 +69,7 @@ default_cases() {
   if [ "$QUICK" = 1 ]; then
     cat <<EOF
 --mesh cube:40 --fields ex1rot,ellipsoids,shell --laws seed,physical --threads 1
---mesh delaunay:100000 --fields ex1rot,ellipsoids --laws seed --threads 1,2
+--mesh delaunay:100000 --fields ex1rot,ellipsoids --laws seed --threads 1,1p,2
 EOF
   else
     cat <<EOF
@@ -78,8 +78,8 @@ EOF
 --mesh cube:100 --fields ex1rot,ellipsoids,shell --laws seed --threads 1
 --mesh cube:100 --fields ex1rot,shell --laws physical --threads 1
 --mesh cube:100 --fields ellipsoids --laws physical --threads 1
---mesh delaunay:100000 --fields ex1rot,ellipsoids --laws seed --threads 1,2
---mesh delaunay:1000000 --fields ex1rot,ellipsoids --laws seed --threads 1,2
+--mesh delaunay:100000 --fields ex1rot,ellipsoids --laws seed --threads 1,1p,2
+--mesh delaunay:1000000 --fields ex1rot,ellipsoids --laws seed --threads 1,1p,2
 --mesh mesh3:data/elephant.off:0.0022 --fields ex1rot --laws seed --threads 1
 EOF
   fi
@@ -136,9 +136,13 @@ function median(list,    n, a, i, j, t) {
   sum = trim($16)
   if((side, key) in hash && hash[side, key] != sum) differ[side, key] = 1
   hash[side, key] = sum
+  # The parallel call (threads 1p, 2, ...) gives one result whatever the threads; the
+  # sequential one (threads 1) may give another.
   group = trim($2) SUBSEP trim($5) SUBSEP trim($6)
-  if((side, group) in ghash && ghash[side, group] != sum) gdiffer[side, group] = 1
-  ghash[side, group] = sum
+  if(trim($7) != "1") {
+    if((side, group) in ghash && ghash[side, group] != sum) gdiffer[side, group] = 1
+    ghash[side, group] = sum
+  }
 }
 END {
   print "Medians over the processes of each process median; CPU: processor time of all threads."
@@ -157,8 +161,8 @@ END {
     note = ""
     if(("old", key) in differ) note = note " old processes differ;"
     if(("new", key) in differ) note = note " new processes differ;"
-    if(("old", group) in gdiffer) note = note " old differs across threads;"
-    if(("new", group) in gdiffer) note = note " new differs across threads;"
+    if(k[4] != "1" && ("old", group) in gdiffer) note = note " old parallel differs across threads;"
+    if(k[4] != "1" && ("new", group) in gdiffer) note = note " new parallel differs across threads;"
     if(("old", key) in bad || ("new", key) in bad) note = note " NOT CONVERGED;"
     printf "| %s | %s | %s | %s | %.4g / %.4g | %.2f | %.4g / %.4g | **%.2f** | %s / %s | %.0f / %.0f | %s / %s | %s / %s%s |\n",
       k[1], k[2], k[3], k[4], wo, wn, (wn > 0 ? wo / wn : 0), co, cn, (cn > 0 ? co / cn : 0),
