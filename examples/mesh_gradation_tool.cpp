@@ -58,7 +58,8 @@ const char* const help_text =
   "      --never-coarser on|off  tensor fields: no directional size ever grows (default on;\n"
   "                              off: the seed paper's literal law)\n"
   "      --maximum-edge-visits N tensor fields: stop after N edge visits, N >= 1\n"
-  "                              (default max(10^6, 1000 x edges))\n"
+  "                              (default max(10^6, 1000 x edges); with --never-coarser\n"
+  "                              off max(10^6, 10 x edges))\n"
   "      --isotropy-tolerance T  tensor fields: shape tolerance in [1e-12, 1e-5] (default 1e-6)\n"
   "      --overwrite             let an output file replace an input file\n"
   "  -q, --quiet                 no report\n"
@@ -442,7 +443,8 @@ void grade(const Options& o, const MIO::Medit_mesh& mesh, const MIO::Medit_sol& 
     std::vector<Metric> M = before;
     with_law(o, [&](auto law) {
       r.cap = o.maximum_edge_visits > 0 ? o.maximum_edge_visits
-                                        : (std::max)(std::size_t(1000000), 1000 * MIO::unique_edges(mesh).size());
+                                        : (std::max)(std::size_t(1000000), (o.never_coarser ? 1000 : 10) *
+                                                                                 MIO::unique_edges(mesh).size());
       const auto start = std::chrono::steady_clock::now();
       g = MG::grade_metric_field(mesh, boost::make_iterator_property_map(M.begin(), boost::identity_property_map()),
                                  MG::parameters::gradation_ratio(o.gamma0)
