@@ -4,6 +4,8 @@
 #ifndef CGAL_MESH_GRADATION_GRADE_METRIC_FIELD_H
 #define CGAL_MESH_GRADATION_GRADE_METRIC_FIELD_H
 
+#include <CGAL/license/Mesh_gradation.h>
+
 #include <CGAL/Mesh_gradation/Edge_law_interface.h>
 #include <CGAL/Mesh_gradation/Eigen_metric_kernel.h>
 #include <CGAL/Mesh_gradation/Gradation_graph_traits.h>

@@ -4,6 +4,8 @@
 #ifndef CGAL_MESH_GRADATION_GRADE_SIZE_FIELD_H
 #define CGAL_MESH_GRADATION_GRADE_SIZE_FIELD_H
 
+#include <CGAL/license/Mesh_gradation.h>
+
 #include <CGAL/Mesh_gradation/Gradation_graph_traits.h>
 #include <CGAL/Mesh_gradation/Gradation_report.h>
 #include <CGAL/Mesh_gradation/Gradation_visitor_base.h>
