@@ -31,6 +31,7 @@
 
 #include "structured_cube_mesh.h"
 
+#include "edge_list_mesh.h"
 #include "measurement.h"
 
 #include <CGAL/Mesh_gradation.h>
@@ -68,70 +69,6 @@ namespace MG = CGAL::Mesh_gradation;
 typedef Eigen::Matrix3d Metric;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 using namespace measurement;
-
-// ---------------------------------------------------------------------------
-// A mesh as points and vertex pairs.
-
-struct Edge_list_mesh
-{
-  std::vector<K::Point_3> points;
-  std::vector<std::pair<std::uint32_t, std::uint32_t> > edges;
-};
-
-struct Edge_list_point_map
-{
-  typedef std::size_t key_type;
-  typedef K::Point_3 value_type;
-  typedef const K::Point_3& reference;
-  typedef boost::readable_property_map_tag category;
-  const Edge_list_mesh* mesh;
-  friend reference get(const Edge_list_point_map& m, std::size_t v) { return m.mesh->points[v]; }
-};
-
-namespace CGAL {
-namespace Mesh_gradation {
-template <>
-struct Gradation_graph_traits<Edge_list_mesh>
-{
-  typedef std::size_t vertex_descriptor;
-  static boost::integer_range<std::size_t> vertices(const Edge_list_mesh& m)
-  {
-    return boost::irange(std::size_t(0), m.points.size());
-  }
-  template <class F>
-  static void for_each_edge(const Edge_list_mesh& m, F&& f)
-  {
-    for(const auto& e : m.edges)
-      f(std::size_t(e.first), std::size_t(e.second));
-  }
-  // The optional member: part `part` of `parts` of the list, for a parallel snapshot.
-  template <class F>
-  static void for_each_edge_in_part(const Edge_list_mesh& m, std::size_t part, std::size_t parts, F&& f)
-  {
-    const std::size_t count = m.edges.size();
-    for(std::size_t e = part * count / parts; e < (part + 1) * count / parts; ++e)
-      f(std::size_t(m.edges[e].first), std::size_t(m.edges[e].second));
-  }
-  static Edge_list_point_map vertex_point_map(const Edge_list_mesh& m) { return Edge_list_point_map{&m}; }
-};
-} // namespace Mesh_gradation
-} // namespace CGAL
-
-/// The finite vertices and edges of a 3D triangulation, in its vertex order.
-template <class Triangulation>
-Edge_list_mesh edge_list_of(const Triangulation& tr)
-{
-  Edge_list_mesh m;
-  std::unordered_map<typename Triangulation::Vertex_handle, std::uint32_t> number;
-  for(auto v : tr.finite_vertex_handles()) {
-    number[v] = std::uint32_t(m.points.size());
-    const auto& p = v->point();
-    m.points.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  }
-  for(const auto& e : tr.finite_edges())
-    m.edges.emplace_back(number[e.first->vertex(e.second)], number[e.first->vertex(e.third)]);
-  return m;
-}
 
 // ---------------------------------------------------------------------------
 

@@ -168,7 +168,8 @@ public:
     return a == b ? a : (b == a + 1 ? count_ + a : rest());
   }
 
-  /// The vertices of block `b`, by increasing number.
+  /// The vertices of block `b`, by increasing number (for merged() blocks,
+  /// by increasing number within each of the blocks merged).
   Vertex_range members(std::size_t b) const
   {
     return Vertex_range(members_.data() + member_begin_[b], members_.data() + member_begin_[b + 1]);

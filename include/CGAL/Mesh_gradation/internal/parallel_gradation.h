@@ -94,9 +94,10 @@ bool run_rounds(const Vertex_blocks& blocks, std::size_t maximum_visits, std::si
 }
 
 /// The vertices with an edge in each scope that is not a block's inside (a
-/// block's inside has all the block's members), by increasing number; by
-/// scope, the insides' lists empty. Each block finds its own, and the lists
-/// of the two blocks of a seam are merged.
+/// block's inside has all the block's members), by scope, the insides' lists
+/// empty; by increasing number where the blocks' members are (not for
+/// merged() blocks, whose traversals do not need it). Each block finds its
+/// own, and the lists of the two blocks of a seam are merged.
 template <int Dimension>
 std::vector<std::vector<std::uint32_t> > seam_and_rest_vertices(const Edge_graph<Dimension>& graph,
                                                                  const Vertex_blocks& blocks)
@@ -143,16 +144,25 @@ std::vector<std::vector<std::uint32_t> > seam_and_rest_vertices(const Edge_graph
   return ends;
 }
 
+/// The tensor traversal sweeps the graph's blocks merged into at most this
+/// many: a front crosses the blocks one round at a time, and each block it
+/// enters is swept again, so fewer, thicker blocks cost fewer visits (the
+/// fronts of the seed's example 1 cross the whole mesh). A constant, so that
+/// the result does not depend on the number of threads.
+constexpr std::size_t maximum_tensor_blocks = 4;
+
 /// The parallel version of run_sweep_traversal(), same arguments and
 /// guarantees but the processing order (see the top of this file), on the
-/// blocks of the graph: each scope is swept as the serial traversal sweeps
-/// the whole graph, in the orders of its own vertices.
+/// blocks of the graph merged into at most maximum_tensor_blocks: each scope
+/// is swept as the serial traversal sweeps the whole graph, in the orders of
+/// its own vertices.
 template <class Law, int Dimension, class GrowthRate, class Progress>
 Traversal_result run_sweep_traversal_in_parallel(const Traversal_input<Law, Dimension, GrowthRate>& input,
-                                                 const Vertex_blocks& blocks,
+                                                 const Vertex_blocks& graph_blocks,
                                                  const std::vector<unsigned char>& changed,
                                                  std::size_t maximum_visits, Progress&& on_progress)
 {
+  const Vertex_blocks blocks = graph_blocks.merged(maximum_tensor_blocks);
   const Edge_graph<Dimension>& g = input.graph;
   const Edge_table& edges = input.edges;
   const std::size_t n = g.number_of_vertices();
