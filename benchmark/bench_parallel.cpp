@@ -33,6 +33,7 @@
 
 #include "edge_list_mesh.h"
 #include "measurement.h"
+#include "random_fields.h"
 
 #include <CGAL/Mesh_gradation.h>
 
@@ -156,23 +157,6 @@ std::vector<Metric> example_1_field(const std::vector<Point>& points, const CGAL
   return M;
 }
 
-std::vector<Metric> ellipsoid_field(std::size_t n, unsigned seed)
-{
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> uniform(0, 1);
-  std::normal_distribution<double> gaussian;
-  std::vector<Metric> M(n);
-  for(std::size_t i = 0; i < n; ++i) {
-    const double h = 0.01 + 0.1 * uniform(rng);
-    const double a = uniform(rng), b = uniform(rng);
-    const Eigen::Vector3d size(h, h * (1 + 4 * a), h * (1 + 20 * b));
-    const double qw = gaussian(rng), qx = gaussian(rng), qy = gaussian(rng), qz = gaussian(rng);
-    const Metric R = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix();
-    const Metric S = R * size.cwiseProduct(size).cwiseInverse().asDiagonal() * R.transpose();
-    M[i] = 0.5 * (S + S.transpose());
-  }
-  return M;
-}
 
 std::vector<double> min_sizes(const std::vector<Metric>& M)
 {

@@ -43,6 +43,7 @@
 
 #include "edge_list_mesh.h"
 #include "measurement.h"
+#include "random_fields.h"
 #include "structured_cube_mesh.h"
 
 #include <CGAL/Mesh_gradation.h>
@@ -317,23 +318,6 @@ std::vector<Metric> rotated_example_1(const std::vector<Eigen::Vector3d>& x)
   return M;
 }
 
-// bench_parallel.cpp's ellipsoid_field.
-std::vector<Metric> ellipsoid_field(std::size_t n, unsigned seed)
-{
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> uniform(0, 1);
-  std::normal_distribution<double> gaussian;
-  std::vector<Metric> M(n);
-  for(std::size_t i = 0; i < n; ++i) {
-    const double h = 0.01 + 0.1 * uniform(rng);
-    const double a = uniform(rng), b = uniform(rng);
-    const Eigen::Vector3d size(h, h * (1 + 4 * a), h * (1 + 20 * b));
-    const double qw = gaussian(rng), qx = gaussian(rng), qy = gaussian(rng), qz = gaussian(rng);
-    const Metric R = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix();
-    M[i] = symmetric(R * size.cwiseProduct(size).cwiseInverse().asDiagonal() * R.transpose());
-  }
-  return M;
-}
 
 std::vector<Metric> shell_field(const std::vector<Eigen::Vector3d>& x)
 {
