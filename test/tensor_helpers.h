@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 namespace tensor_helpers {
 
@@ -36,6 +37,20 @@ Eigen::Matrix<double, D, D> metric_from(const Eigen::Matrix<double, D, D>& R, co
 {
   Eigen::Matrix<double, D, D> M = R * h.cwiseProduct(h).cwiseInverse().asDiagonal() * R.transpose();
   return (M + M.transpose()) / 2;
+}
+
+/// n random ellipsoids: smallest size h = smallest + range u, the others
+/// h (1 + 4 u') and h (1 + 20 u''), along a random rotation (u, u', u'' uniform in [0, 1)).
+inline std::vector<Eigen::Matrix3d> random_ellipsoid_field(std::size_t n, std::mt19937& rng, double smallest,
+                                                           double range)
+{
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Eigen::Matrix3d> M;
+  for(std::size_t i = 0; i < n; ++i) {
+    const double h = smallest + range * u(rng);
+    M.push_back(metric_from<3>(random_rotation(rng), Eigen::Vector3d(h, h * (1 + 4 * u(rng)), h * (1 + 20 * u(rng)))));
+  }
+  return M;
 }
 
 /// Random axis-aligned sizes: mostly coarse, a few small sources.

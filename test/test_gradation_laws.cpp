@@ -28,6 +28,7 @@ using graph_helpers::random_delaunay_3;
 using graph_helpers::vector_map;
 using graph_helpers::worst_coarsening;
 using tensor_helpers::metric_from;
+using tensor_helpers::random_ellipsoid_field;
 using tensor_helpers::random_rotation;
 using tensor_helpers::random_sizes;
 
@@ -146,14 +147,9 @@ TEST_CASE("physical-space law on axis-aligned fields equals three scalar gradati
 TEST_CASE("every law on random ellipsoids: converged, never coarser, gamma0 bound, idempotent, rotation")
 {
   std::mt19937 rng(22);
-  std::uniform_real_distribution<double> u(0, 1);
   const auto dt = random_delaunay_3(500, 6);
   Indexed_graph ig(dt.points.size(), dt.edges);
-  std::vector<Eigen::Matrix3d> M0;
-  for(std::size_t i = 0; i < dt.points.size(); ++i) {
-    const double h = 0.02 + 0.2 * u(rng);
-    M0.push_back(metric_from<3>(random_rotation(rng), Eigen::Vector3d(h, h * (1 + 4 * u(rng)), h * (1 + 20 * u(rng)))));
-  }
+  const std::vector<Eigen::Matrix3d> M0 = random_ellipsoid_field(dt.points.size(), rng, 0.02, 0.2);
   const Eigen::Matrix3d Q = random_rotation(rng);
   std::vector<Point_3> rotated_points;
   for(const Point_3& p : dt.points) {

@@ -52,6 +52,7 @@ typedef MG::Eigen_metric_kernel<double, 3> K3;
 namespace {
 
 using tensor_helpers::pi;
+using tensor_helpers::random_ellipsoid_field;
 using tensor_helpers::random_rotation;
 using tensor_helpers::rotation_2;
 using tensor_helpers::metric_from;
@@ -529,14 +530,9 @@ TEST_CASE("diagonal fields are graded axis by axis: the scalar Dijkstra bit for 
 TEST_CASE("rotation equivariance, idempotence, never coarser on random ellipsoids (3D)")
 {
   std::mt19937 rng(10);
-  std::uniform_real_distribution<double> u(0, 1);
   const auto dt = random_delaunay_3(500, 2);
   Indexed_graph ig(dt.points.size(), dt.edges);
-  std::vector<Eigen::Matrix3d> M0;
-  for(std::size_t i = 0; i < dt.points.size(); ++i) {
-    const double h = 0.02 + 0.2 * u(rng);
-    M0.push_back(metric_from<3>(random_rotation(rng), Eigen::Vector3d(h, h * (1 + 4 * u(rng)), h * (1 + 20 * u(rng)))));
-  }
+  const std::vector<Eigen::Matrix3d> M0 = random_ellipsoid_field(dt.points.size(), rng, 0.02, 0.2);
   const auto np = MG::parameters::vertex_point_map(point_map(dt.points, ig.g)).gradation_ratio(1.4);
   std::vector<Eigen::Matrix3d> M = M0;
   const auto r = MG::grade_metric_field(ig.g, vector_map(M, ig.g), np);
@@ -744,14 +740,9 @@ TEST_CASE("the literal mode's default cap: 10 visits per edge (at least 10^6), r
   // Random ellipsoids on 15000 points: the literal law does not settle (the
   // default mode needs about 4 visits per edge).
   std::mt19937 rng(41);
-  std::uniform_real_distribution<double> u(0, 1);
   const auto dt = random_delaunay_3(15000, 42);
   Indexed_graph ig(dt.points.size(), dt.edges);
-  std::vector<Eigen::Matrix3d> M;
-  for(std::size_t i = 0; i < dt.points.size(); ++i) {
-    const double h = 0.01 + 0.1 * u(rng);
-    M.push_back(metric_from<3>(random_rotation(rng), Eigen::Vector3d(h, h * (1 + 4 * u(rng)), h * (1 + 20 * u(rng)))));
-  }
+  std::vector<Eigen::Matrix3d> M = random_ellipsoid_field(dt.points.size(), rng, 0.01, 0.1);
   const auto r = MG::grade_metric_field(ig.g, vector_map(M, ig.g),
                                         MG::parameters::vertex_point_map(point_map(dt.points, ig.g)).never_coarser(false));
   CHECK(r.number_of_edges > 100000); // so that 10 |E| > 10^6
