@@ -244,11 +244,10 @@ TEST_CASE("axis-aligned on a 2D Delaunay triangulation, with frozen vertices and
   CHECK(frozen_changed == 0);
 }
 
-TEST_CASE("edge table: the edges in canonical order, each vertex's edges by their other end")
+TEST_CASE("edge table: each arc's reverse arc, edges named by their upper arcs")
 {
   // Rows built by hand from a set of pairs (the oracle), with isolated vertices
-  // (empty rows) first, after the 150th point (more than a block of arcs' worth)
-  // and last.
+  // (empty rows) first, after the 150th point and last.
   const auto dt = random_delaunay_3(300, 8);
   std::set<std::pair<std::uint32_t, std::uint32_t> > pairs;
   const std::uint32_t n = std::uint32_t(dt.points.size()) + 103;
@@ -270,32 +269,22 @@ TEST_CASE("edge table: the edges in canonical order, each vertex's edges by thei
   const MG::internal::Edge_table table(g);
   CHECK(table.size() == pairs.size());
   CHECK(table.name_bound() == 2 * pairs.size());
-  // The canonical order, and each name's ends as first() and second() find them.
-  std::vector<std::pair<std::uint32_t, std::uint32_t> > listed_edges;
+  // Each arc's reverse is the arc back, in the other end's row; an edge's name
+  // is its upper arc, whose target is the larger end.
   std::set<std::uint32_t> names;
-  table.for_each_edge([&](std::uint32_t e, std::uint32_t u, std::uint32_t v) {
-    listed_edges.emplace_back(u, v);
-    names.insert(e);
-    CHECK(e < table.name_bound());
-    CHECK(table.first(e) == u);
-    CHECK(table.second(e) == v);
-  });
-  const std::vector<std::pair<std::uint32_t, std::uint32_t> > sorted_pairs(pairs.begin(), pairs.end());
-  CHECK(listed_edges == sorted_pairs);
-  CHECK(names.size() == pairs.size());
-  std::size_t listed = 0;
-  for(std::uint32_t w = 0; w < n; ++w) {
-    std::vector<std::uint32_t> others;
-    table.for_each_edge_of(w, [&](std::uint32_t f, std::uint32_t other) {
-      CHECK(names.count(f) == 1);
-      CHECK(table.first(f) == (std::min)(w, other));
-      CHECK(table.second(f) == (std::max)(w, other));
-      others.push_back(other);
-    });
-    CHECK(others == neighbours[w]); // every edge of w, in the order of the other end
-    listed += others.size();
-  }
-  CHECK(listed == 2 * pairs.size());
+  std::size_t arcs = 0;
+  for(std::uint32_t x = 0; x < n; ++x)
+    for(std::size_t a = g.row_begin[x]; a < g.row_begin[x + 1]; ++a, ++arcs) {
+      const std::uint32_t y = g.arc_target[a];
+      const std::uint32_t r = table.reverse_arc(x, a);
+      CHECK(r >= g.row_begin[y] && r < g.row_begin[y + 1] && g.arc_target[r] == x);
+      CHECK(table.reverse_arc(y, r) == a);
+      if(x < y) {
+        names.insert(std::uint32_t(a));
+        CHECK(a < table.name_bound() && table.second(std::uint32_t(a)) == y);
+      }
+    }
+  CHECK(names.size() == pairs.size() && arcs == 2 * pairs.size());
 }
 
 template <bool Concurrent>
