@@ -288,8 +288,6 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
   auto& visitor = internal::visitor_or(visitor_parameter, default_visitor);
 
   const bool validate = internal::validation_enabled(np);
-  if(validate)
-    internal::check_point_map_keys(g, np, function_name);
   // Rows sorted only if the traversal runs (below): the Dijkstra of diagonal fields does not need them.
   Snapshot snapshot(g, np, function_name, internal::Row_order::as_enumerated);
   const std::size_t n = snapshot.number_of_vertices();
@@ -309,8 +307,6 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
   // not diagonal everywhere is then read as full tensors (nothing has been
   // written); one not diagonal at its first vertex takes no room for sizes.
   // An error names the first bad vertex by number, whatever the threads.
-  if(validate)
-    internal::check_keys_present(snapshot, metrics, "metrics", function_name);
   const auto symmetric = [](const Metric& M) { return M == M.transpose() ? M : Kernel::symmetrized(M); };
   internal::Axis_sizes<D> axes;
   const std::size_t none = axes.none;
@@ -368,7 +364,7 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
     for(std::size_t i = 0; i < n; ++i)
       values.push_back(symmetric(get(metrics, snapshot.vertices[i])));
   }
-  const std::vector<unsigned char> frozen = internal::frozen_flags(snapshot, np, function_name);
+  const std::vector<unsigned char> frozen = internal::frozen_flags(snapshot, np);
   const std::vector<unsigned char> changed = internal::changed_flags(snapshot, np, function_name);
   static_assert(parameters::is_default_parameter<NamedParameters, internal_np::frozen_vertex_gradation_ratio_t>::value,
                 "grade_metric_field: frozen_vertex_gradation_ratio is implemented for size fields only");

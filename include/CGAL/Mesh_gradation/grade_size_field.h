@@ -196,14 +196,10 @@ Gradation_report grade_size_field(const Graph& g, SizeMap sizes,
   auto&& visitor_parameter = parameters::get_parameter_reference(np, CGAL::internal_np::visitor);
   auto& visitor = internal::visitor_or(visitor_parameter, default_visitor);
   const bool validate = internal::validation_enabled(np);
-  if(validate)
-    internal::check_point_map_keys(g, np, function_name);
   const internal::Graph_snapshot<Graph, NamedParameters, parallel> snapshot(g, np, function_name,
                                                                           internal::Row_order::as_enumerated);
   const std::size_t n = snapshot.number_of_vertices();
 
-  if(validate)
-    internal::check_keys_present(snapshot, sizes, "sizes", function_name);
   std::vector<double> h;
   internal::reserve_on_huge_pages(h, n);
   h.resize(n);
@@ -222,7 +218,7 @@ Gradation_report grade_size_field(const Graph& g, SizeMap sizes,
                                 "sizes", number, {p.begin(), p.end()});
     }
   }
-  const std::vector<unsigned char> frozen = internal::frozen_flags(snapshot, np, function_name);
+  const std::vector<unsigned char> frozen = internal::frozen_flags(snapshot, np);
   std::vector<unsigned char> seeds = internal::changed_flags(snapshot, np, function_name);
   internal::add_neighbours(snapshot.graph, seeds);
   if constexpr(!parameters::is_default_parameter<NamedParameters,

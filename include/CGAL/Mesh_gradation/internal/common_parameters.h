@@ -90,27 +90,6 @@ bool validation_enabled(const NamedParameters& np)
 // (a size or a ratio of 0 is an error). A `vertex_index_map` given as one is
 // not read at all (Vertex_numbering.h), since it only speeds up lookups.
 
-/// The keys of an associative per-vertex map: not checked (see above); kept
-/// as the one place that says so, where the entry points would check them.
-template <class Map, class Vertices, class PositionOf>
-void check_keys_present(const Map& map, const Vertices& vertices, const char* parameter,
-                        const char* function_name, const PositionOf& position_of)
-{
-  (void)map, (void)vertices, (void)parameter, (void)function_name, (void)position_of;
-}
-
-template <class Snapshot, class Map>
-void check_keys_present(const Snapshot& s, const Map& map, const char* parameter, const char* function_name)
-{
-  (void)s, (void)map, (void)parameter, (void)function_name;
-}
-
-template <class Graph, class NamedParameters>
-void check_point_map_keys(const Graph& g, const NamedParameters& np, const char* function_name)
-{
-  (void)g, (void)np, (void)function_name;
-}
-
 /// A ratio parameter, checked: finite and > 1.
 inline double checked_ratio(double gamma, const char* parameter, const char* function_name)
 {
@@ -136,8 +115,6 @@ template <class Snapshot, class RatioMap>
 std::vector<double> checked_vertex_log_ratios(const Snapshot& s, const RatioMap& ratios,
                                               const char* function_name, bool validate = true)
 {
-  if(validate)
-    check_keys_present(s, ratios, "vertex_gradation_ratio_map", function_name);
   std::vector<double> log_ratio(s.number_of_vertices());
   const auto bad_ratio = [](double gamma) { return !(gamma > 1.) || !std::isfinite(gamma); };
   for(std::size_t i = 0; i < log_ratio.size(); ++i) {
@@ -159,15 +136,12 @@ std::vector<double> checked_vertex_log_ratios(const Snapshot& s, const RatioMap&
 
 /// One flag per vertex from a vertex_is_frozen_map, or none.
 template <class Snapshot, class NamedParameters>
-std::vector<unsigned char> frozen_flags(const Snapshot& s, const NamedParameters& np,
-                                        const char* function_name = "CGAL::Mesh_gradation")
+std::vector<unsigned char> frozen_flags(const Snapshot& s, const NamedParameters& np)
 {
   std::vector<unsigned char> frozen;
   if constexpr(!CGAL::parameters::is_default_parameter<
                  NamedParameters, Mesh_gradation::internal_np::vertex_is_frozen_t>::value) {
     const auto frozen_map = CGAL::parameters::get_parameter(np, Mesh_gradation::internal_np::vertex_is_frozen);
-    if(validation_enabled(np))
-      check_keys_present(s, frozen_map, "vertex_is_frozen_map", function_name);
     frozen.resize(s.number_of_vertices());
     for(std::size_t i = 0; i < frozen.size(); ++i)
       frozen[i] = get(frozen_map, s.vertices[i]) ? 1 : 0;
