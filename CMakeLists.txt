@@ -15,6 +15,25 @@ endif()
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost REQUIRED)
+# Optional: MPI and Boost.MPI, for distributed grading (<CGAL/Mesh_gradation/distributed.h>);
+# with them, the distributed test and example are built.
+find_package(MPI QUIET COMPONENTS CXX)
+find_package(Boost QUIET COMPONENTS mpi serialization)
+if(MPI_CXX_FOUND AND TARGET Boost::mpi)
+  set(MESH_GRADATION_WITH_MPI ON)
+  message(STATUS "Mesh_gradation: MPI and Boost.MPI found, distributed test and example enabled")
+  # Tests run more processes than a small machine has cores: Open MPI wants to be told.
+  set(MESH_GRADATION_MPIEXEC_FLAGS ${MPIEXEC_PREFLAGS})
+  execute_process(COMMAND ${MPIEXEC_EXECUTABLE} --version OUTPUT_VARIABLE mpiexec_version ERROR_QUIET)
+  if(mpiexec_version MATCHES "Open MPI|OpenRTE")
+    list(APPEND MESH_GRADATION_MPIEXEC_FLAGS --oversubscribe)
+  endif()
+  # Open MPI refuses to run as root (CI runs as root) unless told so, and looks for ssh even to
+  # start processes on this machine only (/bin/false stands in for it); these do nothing elsewhere.
+  set(MESH_GRADATION_MPIEXEC_ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_plm_rsh_agent=false")
+else()
+  set(MESH_GRADATION_WITH_MPI OFF)
+endif()
 # TBB is optional; with it, the tests also run Mesh_3's parallel mode on a graded field.
 find_package(TBB QUIET)
 include(CGAL_TBB_support)

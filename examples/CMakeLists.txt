@@ -30,6 +30,25 @@ mesh_gradation_example(draw_metric_ellipses ${CMAKE_CURRENT_BINARY_DIR}/fig)
 add_executable(gmsh_background_field gmsh_background_field.cpp) # run by the test gmsh_pipeline (test/)
 target_link_libraries(gmsh_background_field PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
 
+# Distributed grading under MPI: 3 processes on the cube of test/data, one .vtu each and a .pvtu.
+if(MESH_GRADATION_WITH_MPI)
+  add_executable(distributed_grading Mesh_gradation/distributed_grading.cpp)
+  target_link_libraries(distributed_grading PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags MPI::MPI_CXX
+                                                    Boost::mpi)
+  if(BUILD_TESTING)
+    add_test(NAME example_distributed_grading
+             COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 ${MESH_GRADATION_MPIEXEC_FLAGS}
+                     $<TARGET_FILE:distributed_grading> ${PROJECT_SOURCE_DIR}/test/data/cube.mesh
+                     ${PROJECT_SOURCE_DIR}/test/data/cube_metric.sol -g 1.3 -o ${CMAKE_CURRENT_BINARY_DIR}/distributed_cube)
+    set_tests_properties(example_distributed_grading PROPERTIES LABELS example PROCESSORS 3
+      ENVIRONMENT "${MESH_GRADATION_MPIEXEC_ENVIRONMENT}"
+      PASS_REGULAR_EXPRESSION "graded on 3 processes: [0-9]+ vertices.* bytes exchanged, converged")
+    set_property(GLOBAL APPEND PROPERTY MESH_GRADATION_RUN_EXAMPLES Mesh_gradation/distributed_grading.cpp)
+    # test/CMakeLists.txt opens the .pvtu it writes with VTK's reader (test pvtu_read_by_vtk).
+    set_tests_properties(example_distributed_grading PROPERTIES FIXTURES_SETUP distributed_pvtu)
+  endif()
+endif()
+
 # The command-line tool: grades a Medit .sol on its .mesh (mesh_gradation --help).
 add_executable(mesh_gradation mesh_gradation_tool.cpp)
 target_link_libraries(mesh_gradation PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)

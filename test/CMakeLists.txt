@@ -43,6 +43,27 @@ if(MESH_GRADATION_BUILD_EXAMPLES)
 endif()
 mesh_gradation_test(test_robustness)
 
+# Distributed grading, under mpiexec with 1 to 4 processes (oversubscribed on a 2-core machine).
+if(MESH_GRADATION_WITH_MPI)
+  add_executable(test_distributed test_distributed.cpp)
+  target_link_libraries(test_distributed PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags MPI::MPI_CXX
+                                                 Boost::mpi Boost::serialization)
+  target_include_directories(test_distributed PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+  if(TARGET CGAL::TBB_support)
+    target_link_libraries(test_distributed PRIVATE CGAL::TBB_support)
+  endif()
+  set_property(GLOBAL APPEND PROPERTY MESH_GRADATION_TEST_TARGETS test_distributed)
+  foreach(processes 1 2 3 4)
+    add_test(NAME test_distributed_${processes}
+             COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${processes} ${MESH_GRADATION_MPIEXEC_FLAGS}
+                     $<TARGET_FILE:test_distributed> ${MPIEXEC_POSTFLAGS})
+    # LeakSanitizer (CI's sanitizer pass): Open MPI's own allocations at start-up are never freed.
+    # A process that failed alone would leave the others waiting: the timeout ends such a run.
+    set_tests_properties(test_distributed_${processes} PROPERTIES PROCESSORS ${processes} TIMEOUT 900 ENVIRONMENT
+      "${MESH_GRADATION_MPIEXEC_ENVIRONMENT};LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_open_mpi.supp")
+  endforeach()
+endif()
+
 # The .vtu files that test_io writes, opened by VTK's own reader (Debian: python3-vtk9)
 # and compared with the package's values that test_io writes beside them.
 find_program(MESH_GRADATION_PYTHON3 NAMES python3)
@@ -56,6 +77,13 @@ foreach(candidate IN ITEMS ${MESH_GRADATION_PYTHON3} /usr/bin/python3)
     endif()
   endif()
 endforeach()
+# The .pvtu of the example distributed_grading (3 processes, the 6 tetrahedra of data/cube.mesh),
+# opened as one dataset by VTK's parallel reader, as ParaView does.
+if(MESH_GRADATION_VTK_PYTHON AND MESH_GRADATION_WITH_MPI AND MESH_GRADATION_BUILD_EXAMPLES)
+  add_test(NAME pvtu_read_by_vtk COMMAND ${MESH_GRADATION_VTK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_pvtu.py
+                                         ${PROJECT_BINARY_DIR}/examples/distributed_cube.pvtu 6 3)
+  set_tests_properties(pvtu_read_by_vtk PROPERTIES FIXTURES_REQUIRED distributed_pvtu LABELS example)
+endif()
 if(MESH_GRADATION_VTK_PYTHON)
   message(STATUS "Mesh_gradation: VTK's Python reader found (${MESH_GRADATION_VTK_PYTHON}), test vtu_read_by_vtk enabled")
   if(MESH_GRADATION_BUILD_EXAMPLES)

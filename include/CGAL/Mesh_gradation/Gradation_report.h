@@ -38,6 +38,13 @@ struct Gradation_report
   std::size_t number_of_vertices = 0;
   /// Number of distinct non-loop edges of the graph.
   std::size_t number_of_edges = 0;
+  /// Distributed runs (`<CGAL/Mesh_gradation/distributed.h>`): the number of
+  /// rounds, each a grading of every part followed by one exchange of the
+  /// shared vertices' values; 0 for a call without a communicator.
+  std::size_t exchange_rounds = 0;
+  /// Distributed runs: the bytes of values sent by all processes in all
+  /// rounds (the setup's messages not included); 0 without a communicator.
+  std::size_t exchanged_bytes = 0;
 };
 
 } // namespace Mesh_gradation

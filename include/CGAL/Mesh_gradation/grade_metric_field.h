@@ -13,29 +13,10 @@
 #include <CGAL/Mesh_gradation/Gradation_visitor_base.h>
 #include <CGAL/Mesh_gradation/Invalid_input_error.h>
 #include <CGAL/Mesh_gradation/Seed_gradation_law.h>
-#include <CGAL/Mesh_gradation/internal/Edge_table.h>
-#include <CGAL/Mesh_gradation/internal/Graph_snapshot.h>
-#include <CGAL/Mesh_gradation/internal/common_parameters.h>
-#include <CGAL/Mesh_gradation/internal/error_messages.h>
-#include <CGAL/Mesh_gradation/internal/exact_size_gradation.h>
-#include <CGAL/Mesh_gradation/internal/huge_pages.h>
+#include <CGAL/Mesh_gradation/internal/Metric_field_grading.h>
+#include <CGAL/Mesh_gradation/internal/distributed_entry.h>
 #include <CGAL/Mesh_gradation/internal/parallel_for.h>
-#include <CGAL/Mesh_gradation/internal/parallel_gradation.h>
-#include <CGAL/Mesh_gradation/internal/per_axis_gradation.h>
-#include <CGAL/Mesh_gradation/internal/sweep_traversal.h>
 #include <CGAL/Mesh_gradation/parameters.h>
-
-#include <boost/property_map/property_map.hpp>
-
-#include <algorithm>
-#include <array>
-#include <atomic>
-#include <cmath>
-#include <cstdint>
-#include <limits>
-#include <string>
-#include <type_traits>
-#include <vector>
 
 namespace CGAL {
 namespace Mesh_gradation {
@@ -249,191 +230,20 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class Graph, class Metric
 Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
                                     const NamedParameters& np = parameters::default_values())
 {
-  constexpr const char* function_name = "CGAL::Mesh_gradation::grade_metric_field";
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-  constexpr bool parallel = internal::parallel_traversal<ConcurrencyTag>();
-  typedef internal::Graph_snapshot<Graph, NamedParameters, parallel> Snapshot;
-  constexpr int D = Snapshot::dimension;
-
-  typedef typename CGAL::internal_np::Lookup_named_param_def<
-    internal_np::metric_kernel_t, NamedParameters, Eigen_metric_kernel<double, D> >::type Kernel;
-  typedef typename CGAL::internal_np::Lookup_named_param_def<
-    internal_np::gradation_law_t, NamedParameters, Seed_gradation_law<Kernel> >::type Law;
-  typedef typename Law::Metric Metric;
-  static_assert(Kernel::dimension == D,
-                "grade_metric_field: the metric kernel's dimension must be that of the points");
-  static_assert(std::is_convertible<typename boost::property_traits<MetricMap>::value_type, Metric>::value,
-                "grade_metric_field: the metric map's values must convert to the kernel's Metric");
-
-  // Parameters first: a bad one is reported even on an empty graph.
-  const double gamma0 = internal::checked_gradation_ratio(np, function_name);
-  Gradation_settings settings;
-  settings.isotropy_tolerance = choose_parameter(get_parameter(np, internal_np::isotropy_tolerance), 1e-6);
-  if(!(settings.isotropy_tolerance >= 1e-12 && settings.isotropy_tolerance <= 1e-5))
-    throw Invalid_input_error(std::string(function_name) + ": isotropy_tolerance is " +
-                                internal::describe_value(settings.isotropy_tolerance) +
-                                "; it must lie in [1e-12, 1e-5]",
-                              "isotropy_tolerance");
-  settings.never_coarser = choose_parameter(get_parameter(np, internal_np::never_coarser), true);
-  const Kernel kernel = choose_parameter<Kernel>(get_parameter(np, internal_np::metric_kernel));
-  const Law law = [&]() {
-    if constexpr(parameters::is_default_parameter<NamedParameters, internal_np::gradation_law_t>::value)
-      return Law(kernel);
-    else
-      return Law(get_parameter(np, internal_np::gradation_law));
-  }();
-  Gradation_visitor_base default_visitor;
-  auto&& visitor_parameter = parameters::get_parameter_reference(np, CGAL::internal_np::visitor);
-  auto& visitor = internal::visitor_or(visitor_parameter, default_visitor);
-
-  const bool validate = internal::validation_enabled(np);
-  // Rows sorted only if the traversal runs (below): the Dijkstra of diagonal fields does not need them.
-  Snapshot snapshot(g, np, function_name, internal::Row_order::as_enumerated);
-  const std::size_t n = snapshot.number_of_vertices();
-  const std::size_t m = snapshot.graph.number_of_edges();
-  visitor.on_started(n, m);
-
-  // The literal law need not settle, and on random fields it does not: its
-  // default cap bounds the time a user waits for an answer that may not come.
-  const std::size_t default_cap = (std::max)(std::size_t(1000000), (settings.never_coarser ? 1000 : 10) * m);
-  const std::size_t cap = choose_parameter(get_parameter(np, internal_np::maximum_edge_visits), default_cap);
-
-  // Read and check every tensor before anything is written, on several
-  // threads in a parallel call (the map is only read). A diagonal field has a
-  // unique fixed point, found exactly axis by axis (section MGDiagonal), and
-  // only its d sizes per vertex are kept; it needs d visits per edge, so a
-  // smaller cap keeps the worklist, which stops at the cap. A field that is
-  // not diagonal everywhere is then read as full tensors (nothing has been
-  // written); one not diagonal at its first vertex takes no room for sizes.
-  // An error names the first bad vertex by number, whatever the threads.
-  const auto symmetric = [](const Metric& M) { return M == M.transpose() ? M : Kernel::symmetrized(M); };
-  internal::Axis_sizes<D> axes;
-  const std::size_t none = axes.none;
-  std::array<double, D> first_sizes;
-  bool per_axis = cap >= std::size_t(D) * m && internal::law_grades_per_axis(kernel, law) && n > 0 &&
-                  axes.sizes_of(kernel, symmetric(get(metrics, snapshot.vertices[0])), first_sizes);
-  if(per_axis) {
-    axes.resize(n);
-    // The threads below write the sizes all over their arrays at once: their
-    // pages are faulted in first, on this thread (huge_pages.h; on a
-    // million-vertex cube, the reading took 12 ms against 18).
-    if constexpr(parallel)
-      for(auto& sizes : axes.size)
-        internal::populate_pages(sizes.data(), sizes.size() * sizeof(double));
+  if constexpr(internal::is_distributed<NamedParameters>())
+    return internal::grade_metric_field_distributed<ConcurrencyTag>(g, metrics, np);
+  else {
+    internal::Metric_field_grading<internal::parallel_traversal<ConcurrencyTag>(), Graph, MetricMap, NamedParameters>
+      grading(g, metrics, np, "CGAL::Mesh_gradation::grade_metric_field");
+    Gradation_report report = grading.start();
+    grading.prepare(grading.read_and_check());
+    grading.record(grading.grade(grading.initial_changes(), grading.visit_cap()), report);
+    grading.check_finite();
+    // Only now is the caller's map written, and only where a tensor changed.
+    report.modified_vertices = grading.commit();
+    grading.finish(report);
+    return report;
   }
-  std::atomic<std::size_t> first_invalid(none), first_not_diagonal(none);
-  internal::for_each_range<parallel>(validate || per_axis ? n : 0, [&](std::size_t begin, std::size_t end) {
-    for(std::size_t i = begin; i < end && i < first_invalid.load(); ++i) {
-      if(!validate && !(per_axis && i < first_not_diagonal.load()))
-        break; // nothing left to do in this range
-      const Metric M = get(metrics, snapshot.vertices[i]);
-      if(validate && !kernel.check(M).empty())
-        internal::keep_smallest(first_invalid, i);
-      else if(per_axis && i < first_not_diagonal.load() && !axes.set(i, kernel, symmetric(M)))
-        internal::keep_smallest(first_not_diagonal, i);
-    }
-  });
-  if(first_invalid != none) {
-    const std::size_t i = snapshot.first_in_graph(
-      first_invalid, [&](std::size_t j) { return !kernel.check(get(metrics, snapshot.vertices[j])).empty(); });
-    const std::string problem = kernel.check(get(metrics, snapshot.vertices[i]));
-    if(problem.empty())
-      throw Invalid_input_error(std::string(function_name) +
-                                  ": the metric kernel's check() gave two answers for one tensor",
-                                "metric_kernel");
-    const auto& p = snapshot.graph.position[i];
-    const std::size_t number = snapshot.number_in_graph(i);
-    throw Invalid_input_error(std::string(function_name) + ": the metric of " + internal::describe_vertex(number, p) +
-                                " " + problem,
-                              "metrics", number, {p.begin(), p.end()});
-  }
-  if(first_not_diagonal != none) {
-    per_axis = false;
-    axes = internal::Axis_sizes<D>();
-  }
-  // The traversal names edges by arc positions, in 32 bits.
-  if(!per_axis && 2 * m > std::size_t((std::numeric_limits<std::uint32_t>::max)()))
-    throw Invalid_input_error(std::string(function_name) + ": more than 2^31 - 1 edges are not supported", "graph");
-  // The traversal's numbering (section MGTraversal), before anything is read by number.
-  if(!per_axis)
-    snapshot.renumber_along_hilbert_curve();
-  std::vector<Metric> values;
-  if(!per_axis) {
-    internal::reserve_on_huge_pages(values, n);
-    for(std::size_t i = 0; i < n; ++i)
-      values.push_back(symmetric(get(metrics, snapshot.vertices[i])));
-  }
-  const std::vector<unsigned char> frozen = internal::frozen_flags(snapshot, np);
-  const std::vector<unsigned char> changed = internal::changed_flags(snapshot, np, function_name);
-  static_assert(parameters::is_default_parameter<NamedParameters, internal_np::frozen_vertex_gradation_ratio_t>::value,
-                "grade_metric_field: frozen_vertex_gradation_ratio is implemented for size fields only");
-  std::vector<double> log_ratio;
-  if constexpr(!parameters::is_default_parameter<NamedParameters,
-                                                 internal_np::vertex_gradation_ratio_t>::value)
-    log_ratio = internal::checked_vertex_log_ratios(
-      snapshot, get_parameter(np, internal_np::vertex_gradation_ratio), function_name, validate);
-
-  const internal::Edge_table edges = per_axis ? internal::Edge_table() : internal::Edge_table(snapshot.graph);
-  const auto progress = [&](std::size_t visits, std::size_t queued) { visitor.on_progress(visits, queued); };
-  const auto grade = [&](const auto& rate) {
-    if(per_axis) {
-      std::vector<unsigned char> seeds = changed;
-      internal::add_neighbours(snapshot.graph, seeds);
-      internal::Traversal_result exact;
-      exact.edge_visits =
-        internal::grade_per_axis<parallel>(snapshot.graph, snapshot.blocks, rate, frozen, seeds, axes);
-      visitor.on_progress(exact.edge_visits, 0);
-      return exact;
-    }
-    const internal::Traversal_input<Law, D, std::decay_t<decltype(rate)> > input{
-      snapshot.graph, edges, law, settings, rate, frozen, values};
-    if constexpr(parallel)
-      return internal::run_sweep_traversal_in_parallel(input, snapshot.blocks, changed, cap, progress);
-    else
-      return internal::run_sweep_traversal(input, internal::Sweep_orders<D>(snapshot.graph), changed, cap, progress);
-  };
-  const internal::Traversal_result run = log_ratio.empty() ? grade(internal::Uniform_growth_rate{std::log(gamma0)})
-                                                          : grade(internal::Vertex_growth_rate{&log_ratio});
-
-  Gradation_report report;
-  report.converged = run.converged;
-  report.visit_cap_reached = run.capped;
-  report.stalled_edges = run.stalled_edges;
-  report.edge_visits = run.edge_visits;
-  report.number_of_vertices = n;
-  report.number_of_edges = m;
-  // Never write garbage: a non-finite result is an error, with the map
-  // untouched. (Fuzzing once reached it with an indefinite input that the
-  // double eigen-solver called positive; check() now decides such tensors in
-  // long double. Sizes spanning more than about 1e19 on one edge can still.)
-  const auto not_finite = [&](std::size_t i) { return per_axis ? !axes.finite_metric(i) : !values[i].allFinite(); };
-  std::size_t non_finite = internal::first_index<parallel>(n, not_finite);
-  if(non_finite < n) {
-    non_finite = snapshot.first_in_graph(non_finite, not_finite);
-    const auto& p = snapshot.graph.position[non_finite];
-    const std::size_t number = snapshot.number_in_graph(non_finite);
-    throw Invalid_input_error(std::string(function_name) + ": the graded metric of " +
-                                internal::describe_vertex(number, p) +
-                                " is not finite: the tensor algebra failed on the sizes around it (too many orders"
-                                " of magnitude apart); nothing was written",
-                              "metrics", number, {p.begin(), p.end()});
-  }
-  // Commit: only now is the caller's map written, and only where a tensor
-  // changed. The input is read again rather than kept (72 bytes per vertex):
-  // nothing has been written yet. In a parallel call without a visitor, on
-  // several threads.
-  report.modified_vertices = internal::commit_result<parallel, NamedParameters>(snapshot, [&](std::size_t i) {
-    const Metric input = symmetric(get(metrics, snapshot.vertices[i]));
-    const Metric graded = per_axis ? axes.graded_metric(kernel, input, i, settings.change_tolerance) : values[i];
-    if(graded == input)
-      return false;
-    put(metrics, snapshot.vertices[i], graded);
-    visitor.on_vertex_modified(snapshot.vertices[i], input, graded);
-    return true;
-  });
-  visitor.on_finished(report);
-  return report;
 }
 
 } // namespace Mesh_gradation

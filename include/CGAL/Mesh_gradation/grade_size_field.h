@@ -10,22 +10,10 @@
 #include <CGAL/Mesh_gradation/Gradation_report.h>
 #include <CGAL/Mesh_gradation/Gradation_visitor_base.h>
 #include <CGAL/Mesh_gradation/Invalid_input_error.h>
-#include <CGAL/Mesh_gradation/internal/Graph_snapshot.h>
-#include <CGAL/Mesh_gradation/internal/common_parameters.h>
-#include <CGAL/Mesh_gradation/internal/error_messages.h>
-#include <CGAL/Mesh_gradation/internal/exact_size_gradation.h>
-#include <CGAL/Mesh_gradation/internal/frozen_size_bounds.h>
-#include <CGAL/Mesh_gradation/internal/huge_pages.h>
-#include <CGAL/Mesh_gradation/internal/parallel_gradation.h>
+#include <CGAL/Mesh_gradation/internal/Size_field_grading.h>
+#include <CGAL/Mesh_gradation/internal/distributed_entry.h>
+#include <CGAL/Mesh_gradation/internal/parallel_for.h>
 #include <CGAL/Mesh_gradation/parameters.h>
-
-#include <CGAL/number_utils.h>
-
-#include <boost/property_map/property_map.hpp>
-
-#include <cmath>
-#include <string>
-#include <vector>
 
 namespace CGAL {
 namespace Mesh_gradation {
@@ -187,86 +175,18 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class Graph, class SizeMa
 Gradation_report grade_size_field(const Graph& g, SizeMap sizes,
                                   const NamedParameters& np = parameters::default_values())
 {
-  constexpr const char* function_name = "CGAL::Mesh_gradation::grade_size_field";
-  typedef typename boost::property_traits<SizeMap>::value_type Size;
-
-  constexpr bool parallel = internal::parallel_traversal<ConcurrencyTag>();
-  const double gamma0 = internal::checked_gradation_ratio(np, function_name);
-  Gradation_visitor_base default_visitor;
-  auto&& visitor_parameter = parameters::get_parameter_reference(np, CGAL::internal_np::visitor);
-  auto& visitor = internal::visitor_or(visitor_parameter, default_visitor);
-  const bool validate = internal::validation_enabled(np);
-  const internal::Graph_snapshot<Graph, NamedParameters, parallel> snapshot(g, np, function_name,
-                                                                          internal::Row_order::as_enumerated);
-  const std::size_t n = snapshot.number_of_vertices();
-
-  std::vector<double> h;
-  internal::reserve_on_huge_pages(h, n);
-  h.resize(n);
-  const auto bad_size = [](double x) { return !(x > 0.) || !std::isfinite(x); };
-  for(std::size_t i = 0; i < n; ++i) {
-    h[i] = CGAL::to_double(get(sizes, snapshot.vertices[i]));
-    if(validate && bad_size(h[i])) {
-      const std::size_t j = snapshot.first_in_graph(
-        i, [&](std::size_t k) { return bad_size(CGAL::to_double(get(sizes, snapshot.vertices[k]))); });
-      const auto& p = snapshot.graph.position[j];
-      const std::size_t number = snapshot.number_in_graph(j);
-      throw Invalid_input_error(std::string(function_name) + ": " + internal::describe_vertex(number, p) +
-                                  " has size " +
-                                  internal::describe_value(CGAL::to_double(get(sizes, snapshot.vertices[j]))) +
-                                  "; sizes must be finite and > 0",
-                                "sizes", number, {p.begin(), p.end()});
-    }
+  if constexpr(internal::is_distributed<NamedParameters>())
+    return internal::grade_size_field_distributed<ConcurrencyTag>(g, sizes, np);
+  else {
+    internal::Size_field_grading<internal::parallel_traversal<ConcurrencyTag>(), Graph, SizeMap, NamedParameters>
+      grading(g, sizes, np, "CGAL::Mesh_gradation::grade_size_field");
+    Gradation_report report = grading.start();
+    report.edge_visits = grading.grade(grading.initial_seeds());
+    // Only now is the caller's map written, and only where a size changed.
+    report.modified_vertices = grading.commit();
+    grading.finish(report);
+    return report;
   }
-  const std::vector<unsigned char> frozen = internal::frozen_flags(snapshot, np);
-  std::vector<unsigned char> seeds = internal::changed_flags(snapshot, np, function_name);
-  internal::add_neighbours(snapshot.graph, seeds);
-  if constexpr(!parameters::is_default_parameter<NamedParameters,
-                                                 internal_np::frozen_vertex_gradation_ratio_t>::value) {
-    const double gamma_frozen = internal::checked_ratio(
-      parameters::get_parameter(np, internal_np::frozen_vertex_gradation_ratio), "frozen_vertex_gradation_ratio",
-      function_name);
-    if(!seeds.empty())
-      throw Invalid_input_error(std::string(function_name) +
-                                  ": frozen_vertex_gradation_ratio and changed_vertices cannot be combined",
-                                "frozen_vertex_gradation_ratio");
-    internal::bound_by_frozen_sizes(snapshot.graph, frozen, std::log(gamma_frozen), h);
-  }
-
-  Gradation_report report;
-  report.number_of_vertices = n;
-  report.number_of_edges = snapshot.graph.number_of_edges();
-  visitor.on_started(n, report.number_of_edges);
-  const auto grade = [&](const auto& rate) {
-    if constexpr(parallel)
-      return internal::grade_sizes_in_parallel(snapshot.graph, snapshot.blocks, rate, frozen, h, seeds);
-    else
-      return internal::grade_sizes_exactly(snapshot.graph, rate, frozen, h, seeds);
-  };
-  if constexpr(!parameters::is_default_parameter<NamedParameters,
-                                                 internal_np::vertex_gradation_ratio_t>::value) {
-    const std::vector<double> log_ratio = internal::checked_vertex_log_ratios(
-      snapshot, parameters::get_parameter(np, internal_np::vertex_gradation_ratio), function_name, validate);
-    report.edge_visits = grade(internal::Vertex_growth_rate{&log_ratio});
-  } else {
-    report.edge_visits = grade(internal::Uniform_growth_rate{std::log(gamma0)});
-  }
-
-  // Commit: only now is the caller's map written, and only where a size
-  // changed. The input is read again rather than kept (8 bytes per vertex):
-  // nothing has been written yet. In a parallel call without a visitor, on
-  // several threads.
-  report.modified_vertices = internal::commit_result<parallel, NamedParameters>(snapshot, [&](std::size_t i) {
-    const double input = CGAL::to_double(get(sizes, snapshot.vertices[i]));
-    if(h[i] == input)
-      return false;
-    put(sizes, snapshot.vertices[i], Size(h[i]));
-    visitor.on_vertex_modified(snapshot.vertices[i], input, h[i]);
-    return true;
-  });
-  visitor.on_progress(report.edge_visits, 0);
-  visitor.on_finished(report);
-  return report;
 }
 
 } // namespace Mesh_gradation

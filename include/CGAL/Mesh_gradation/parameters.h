@@ -38,7 +38,9 @@ namespace internal_np {
   X(maximum_edge_visits_t, maximum_edge_visits, maximum_edge_visits)          \
   X(changed_vertices_t, changed_vertices, changed_vertices)                    \
   X(frozen_vertex_gradation_ratio_t, frozen_vertex_gradation_ratio, frozen_vertex_gradation_ratio) \
-  X(validate_input_t, validate_input, validate_input)
+  X(validate_input_t, validate_input, validate_input)                          \
+  X(communicator_t, communicator, communicator)                                \
+  X(vertex_global_id_t, vertex_global_id, vertex_global_id_map)
 
 #define CGAL_MESH_GRADATION_DECLARE_TAG(X, Y, Z) enum X { Y };
 CGAL_MESH_GRADATION_PARAMETER_LIST(CGAL_MESH_GRADATION_DECLARE_TAG)
@@ -52,7 +54,8 @@ CGAL_MESH_GRADATION_PARAMETER_LIST(CGAL_MESH_GRADATION_DECLARE_TAG)
 /// For each of the package's parameters (`gradation_ratio`, `vertex_gradation_ratio_map`,
 /// `vertex_is_frozen_map`, `metric_kernel`, `gradation_law`, `isotropy_tolerance`,
 /// `never_coarser`, `maximum_edge_visits`, `changed_vertices`,
-/// `frozen_vertex_gradation_ratio`, `validate_input`) and for each of CGAL's (the list
+/// `frozen_vertex_gradation_ratio`, `validate_input`, and `communicator` and
+/// `vertex_global_id_map` of a distributed run, `<CGAL/Mesh_gradation/distributed.h>`) and for each of CGAL's (the list
 /// of `<CGAL/STL_Extension/internal/parameters_interface.h>`: `vertex_point_map`,
 /// `vertex_index_map`, `geom_traits`, `visitor`, ...), the class has a member function
 /// of that name that returns the chain with the parameter appended, as

@@ -49,6 +49,7 @@ namespace IO {
 struct Vtu_fields
 {
   const std::vector<unsigned char>* modified = nullptr; ///< per vertex, 0 or 1
+  int process = -1; ///< if >= 0, a cell array `process` holding it (one piece of a `.pvtu`)
 };
 
 /// \ingroup PkgMeshGradationIO
@@ -173,6 +174,8 @@ inline void write_vtu(const std::string& file_name, const Medit_mesh& mesh, cons
     append_data_array(out, "UInt8", "modified", 1, std::vector<double>(fields.modified->begin(), fields.modified->end()));
   out += "      </PointData>\n      <CellData Scalars=\"reference\">\n";
   append_data_array(out, "Int64", "reference", 1, cells.reference);
+  if(fields.process >= 0)
+    append_data_array(out, "Int32", "process", 1, std::vector<double>(cells.types.size(), double(fields.process)));
   out += "      </CellData>\n";
   out += vtu_footer;
   write_file_atomically(file_name, out);
@@ -226,6 +229,31 @@ void write_vtu(const std::string& file_name, const Medit_mesh& mesh,
         a.metric9.push_back(M3(i, j));
   }
   internal::write_vtu(file_name, mesh, a, fields);
+}
+
+/// \ingroup PkgMeshGradationIO
+/// Writes a parallel VTK file (`.pvtu`) that ParaView opens as one dataset made of
+/// `pieces`, `.vtu` files written by `write_vtu()` with `Vtu_fields::process` set (one
+/// per process of a distributed run); their names are written as given, so relative
+/// to the `.pvtu` file's folder. `metric_field` says whether the pieces hold a metric
+/// field (arrays `metric` and `aspect_ratio`) or sizes.
+/// \throws std::runtime_error if the file cannot be written.
+inline void write_pvtu(const std::string& file_name, const std::vector<std::string>& pieces, bool metric_field)
+{
+  std::string out = "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\" version=\"0.1\" "
+                    "byte_order=\"LittleEndian\">\n  <PUnstructuredGrid GhostLevel=\"0\">\n"
+                    "    <PPoints>\n      <PDataArray type=\"Float64\" NumberOfComponents=\"3\"/>\n    </PPoints>\n"
+                    "    <PPointData Scalars=\"size\">\n      <PDataArray type=\"Float64\" Name=\"size\"/>\n";
+  if(metric_field)
+    out += "      <PDataArray type=\"Float64\" Name=\"metric\" NumberOfComponents=\"9\"/>\n"
+           "      <PDataArray type=\"Float64\" Name=\"aspect_ratio\"/>\n";
+  out += "    </PPointData>\n    <PCellData Scalars=\"reference\">\n"
+         "      <PDataArray type=\"Int64\" Name=\"reference\"/>\n      <PDataArray type=\"Int32\" Name=\"process\"/>\n"
+         "    </PCellData>\n";
+  for(const std::string& piece : pieces)
+    out += "    <Piece Source=\"" + piece + "\"/>\n";
+  out += "  </PUnstructuredGrid>\n</VTKFile>\n";
+  internal::write_file_atomically(file_name, out);
 }
 
 /// \ingroup PkgMeshGradationIO

@@ -1,0 +1,202 @@
+// Copyright (c) 2026 The Mesh_gradation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Which vertices of this process have copies on other processes, and where.
+// Each global id has a home process (a hash of the id); every process tells
+// the homes of its ids that it holds them, and each home answers the holders
+// of an id held more than once with the other holders. Two processes then list
+// the vertices they share in the same order (increasing global id), so that an
+// exchange sends values alone, without ids.
+
+#ifndef CGAL_MESH_GRADATION_INTERNAL_DISTRIBUTED_VERTEX_COPIES_H
+#define CGAL_MESH_GRADATION_INTERNAL_DISTRIBUTED_VERTEX_COPIES_H
+
+#include <CGAL/Mesh_gradation/internal/Edge_graph.h>
+#include <CGAL/Mesh_gradation/internal/distributed/mpi_exchange.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_gradation {
+namespace internal {
+namespace distributed {
+
+/// A well-spread hash (splitmix64's finalizer), so that structured ids spread
+/// evenly over the homes.
+inline std::uint64_t mixed(std::uint64_t x)
+{
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+inline int home_of(std::uint64_t id, int processes) { return int(mixed(id) % std::uint64_t(processes)); }
+
+struct Holder
+{
+  std::uint64_t id;
+  std::int64_t process;
+};
+
+struct Id_pair
+{
+  std::uint64_t first, second;
+  bool operator<(const Id_pair& o) const { return first < o.first || (first == o.first && second < o.second); }
+  bool operator==(const Id_pair& o) const { return first == o.first && second == o.second; }
+};
+
+struct Vertex_copies
+{
+  /// The processes that share a vertex with this one, in increasing order.
+  std::vector<int> neighbours;
+  /// By neighbour: the vertices shared with it, in increasing global id.
+  std::vector<std::vector<std::uint32_t> > shared;
+  /// The vertices that have copies elsewhere, in increasing number, and for
+  /// each the copies as (neighbour, position in `shared[neighbour]`) pairs
+  /// in increasing neighbour (a CSR: copies of shared_vertices[s] are
+  /// copy[copy_begin[s]] to copy[copy_begin[s + 1]]).
+  std::vector<std::uint32_t> shared_vertices;
+  std::vector<std::size_t> copy_begin;
+  std::vector<std::pair<std::uint32_t, std::uint32_t> > copy;
+  /// 1 where this process is the lowest that holds the vertex: where it is counted.
+  std::vector<unsigned char> owned;
+  /// 1 where the vertex has copies elsewhere.
+  std::vector<unsigned char> is_shared;
+  /// The number of distinct global ids whose home is this process.
+  std::uint64_t ids_at_home = 0;
+
+  std::size_t number_of_copies() const
+  {
+    std::size_t n = 0;
+    for(const auto& s : shared)
+      n += s.size();
+    return n;
+  }
+};
+
+/// Collective. `id[i]` is the global id of vertex i, distinct on this process.
+inline Vertex_copies find_vertex_copies(MPI_Comm comm, const std::vector<std::uint64_t>& id)
+{
+  const int p = size_of(comm), r = rank_of(comm);
+  const std::size_t n = id.size();
+  std::vector<std::uint32_t> by_id(n);
+  for(std::size_t i = 0; i < n; ++i)
+    by_id[i] = std::uint32_t(i);
+  std::sort(by_id.begin(), by_id.end(), [&](std::uint32_t a, std::uint32_t b) { return id[a] < id[b]; });
+
+  std::vector<std::vector<std::uint64_t> > to_home(p);
+  for(const std::uint32_t i : by_id)
+    to_home[home_of(id[i], p)].push_back(id[i]);
+  const std::vector<std::vector<std::uint64_t> > at_home = all_to_all(comm, to_home);
+  to_home = {};
+
+  Vertex_copies c;
+  std::vector<Holder> holders;
+  for(int q = 0; q < p; ++q)
+    for(const std::uint64_t x : at_home[q])
+      holders.push_back({x, q});
+  std::sort(holders.begin(), holders.end(),
+            [](const Holder& a, const Holder& b) { return a.id < b.id || (a.id == b.id && a.process < b.process); });
+  std::vector<std::vector<Holder> > answers(p);
+  for(std::size_t a = 0; a < holders.size();) {
+    std::size_t b = a + 1;
+    while(b < holders.size() && holders[b].id == holders[a].id)
+      ++b;
+    ++c.ids_at_home;
+    for(std::size_t x = a; x < b && b - a > 1; ++x)
+      for(std::size_t y = a; y < b; ++y)
+        if(x != y)
+          answers[std::size_t(holders[x].process)].push_back(holders[y]);
+    a = b;
+  }
+  holders = {};
+  const std::vector<std::vector<Holder> > other_holders = all_to_all(comm, answers);
+  answers = {};
+
+  // (neighbour process, vertex) pairs, then grouped by neighbour in increasing id.
+  std::vector<std::pair<int, std::uint32_t> > pairs;
+  for(const auto& from_home : other_holders)
+    for(const Holder& h : from_home) {
+      const auto it = std::lower_bound(by_id.begin(), by_id.end(), h.id,
+                                       [&](std::uint32_t i, std::uint64_t x) { return id[i] < x; });
+      pairs.emplace_back(int(h.process), *it);
+    }
+  std::sort(pairs.begin(), pairs.end(), [&](const auto& a, const auto& b) {
+    return a.first < b.first || (a.first == b.first && id[a.second] < id[b.second]);
+  });
+  c.owned.assign(n, 1);
+  c.is_shared.assign(n, 0);
+  for(const auto& [q, i] : pairs) {
+    if(c.neighbours.empty() || c.neighbours.back() != q) {
+      c.neighbours.push_back(q);
+      c.shared.emplace_back();
+    }
+    c.shared.back().push_back(i);
+    c.is_shared[i] = 1;
+    if(q < r)
+      c.owned[i] = 0;
+  }
+
+  // Each shared vertex's copies, by neighbour.
+  for(std::uint32_t i = 0; i < n; ++i)
+    if(c.is_shared[i])
+      c.shared_vertices.push_back(i);
+  std::vector<std::size_t> slot(n, 0), count(c.shared_vertices.size(), 0);
+  for(std::size_t s = 0; s < c.shared_vertices.size(); ++s)
+    slot[c.shared_vertices[s]] = s;
+  for(const auto& list : c.shared)
+    for(const std::uint32_t i : list)
+      ++count[slot[i]];
+  c.copy_begin.assign(c.shared_vertices.size() + 1, 0);
+  for(std::size_t s = 0; s < count.size(); ++s)
+    c.copy_begin[s + 1] = c.copy_begin[s] + count[s];
+  c.copy.resize(c.copy_begin.back());
+  std::vector<std::size_t> next(c.copy_begin.begin(), c.copy_begin.end() - 1);
+  for(std::uint32_t k = 0; k < c.shared.size(); ++k)
+    for(std::uint32_t j = 0; j < c.shared[k].size(); ++j)
+      c.copy[next[slot[c.shared[k][j]]]++] = {k, j};
+  return c;
+}
+
+/// Collective: the number of distinct edges of the whole mesh, each counted
+/// once. An edge with an end that has no copy is on this process only; the
+/// others are counted at the home of their pair of ids.
+template <int Dimension>
+std::uint64_t count_distinct_edges(MPI_Comm comm, const Edge_graph<Dimension>& graph,
+                                   const std::vector<std::uint64_t>& id, const Vertex_copies& c)
+{
+  const int p = size_of(comm);
+  std::uint64_t here_only = 0;
+  std::vector<std::vector<Id_pair> > to_home(p);
+  for(std::uint32_t u = 0; u < graph.number_of_vertices(); ++u)
+    for(std::size_t a = graph.row_begin[u]; a < graph.row_begin[u + 1]; ++a) {
+      const std::uint32_t v = graph.arc_target[a];
+      if(v <= u)
+        continue;
+      if(!c.is_shared[u] || !c.is_shared[v]) {
+        ++here_only;
+        continue;
+      }
+      const Id_pair key{(std::min)(id[u], id[v]), (std::max)(id[u], id[v])};
+      to_home[home_of(mixed(key.first) ^ key.second, p)].push_back(key);
+    }
+  const auto at_home = all_to_all(comm, to_home);
+  std::vector<Id_pair> keys;
+  for(const auto& from : at_home)
+    keys.insert(keys.end(), from.begin(), from.end());
+  std::sort(keys.begin(), keys.end());
+  const std::uint64_t distinct = std::uint64_t(std::unique(keys.begin(), keys.end()) - keys.begin());
+  return sum_over_processes(comm, {here_only + distinct})[0];
+}
+
+} // namespace distributed
+} // namespace internal
+} // namespace Mesh_gradation
+} // namespace CGAL
+
+#endif // CGAL_MESH_GRADATION_INTERNAL_DISTRIBUTED_VERTEX_COPIES_H
