@@ -2,11 +2,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Which vertices of this process have copies on other processes, and where.
-// Each global id has a home process (a hash of the id); every process tells
-// the homes of its ids that it holds them, and each home answers the holders
-// of an id held more than once with the other holders. Two processes then list
-// the vertices they share in the same order (increasing global id), so that an
-// exchange sends values alone, without ids.
+// Each global id has a home process: the ids' range, from the smallest to the
+// largest on any process, is cut into P equal ranges. Every process tells the
+// homes of its ids that it holds them, in increasing id, and each home merges
+// what it receives (sorted runs: no sort) and answers the holders of an id held
+// more than once with the other holders. Two processes then list the vertices
+// they share in the same order (increasing global id), so that an exchange
+// sends values alone, without ids. Partitioners number the vertices of a part
+// together, so most ids have the part's own process as home.
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_DISTRIBUTED_VERTEX_COPIES_H
 #define CGAL_MESH_GRADATION_INTERNAL_DISTRIBUTED_VERTEX_COPIES_H
@@ -15,6 +18,7 @@
 #include <CGAL/Mesh_gradation/internal/distributed/mpi_exchange.h>
 
 #include <algorithm>
+#include <limits>
 #include <cstddef>
 #include <cstdint>
 #include <utility>
@@ -36,6 +40,50 @@ inline std::uint64_t mixed(std::uint64_t x)
 }
 
 inline int home_of(std::uint64_t id, int processes) { return int(mixed(id) % std::uint64_t(processes)); }
+
+/// The home of each id: P equal ranges of [smallest, largest].
+struct Id_ranges
+{
+  std::uint64_t smallest = 0, width = 1;
+  int processes = 1;
+  int home(std::uint64_t id) const { return (std::min)(processes - 1, int((id - smallest) / width)); }
+};
+
+/// Collective.
+inline Id_ranges id_ranges(MPI_Comm comm, const std::vector<std::uint64_t>& id,
+                           const std::vector<std::uint32_t>& by_id)
+{
+  std::uint64_t mine[2] = {(std::numeric_limits<std::uint64_t>::max)(), 0}, all[2];
+  if(!by_id.empty()) {
+    mine[0] = id[by_id.front()];
+    mine[1] = id[by_id.back()];
+  }
+  MPI_Allreduce(&mine[0], &all[0], 1, MPI_UINT64_T, MPI_MIN, comm);
+  MPI_Allreduce(&mine[1], &all[1], 1, MPI_UINT64_T, MPI_MAX, comm);
+  Id_ranges r;
+  r.processes = size_of(comm);
+  r.smallest = all[0] <= all[1] ? all[0] : 0;
+  r.width = (all[0] <= all[1] ? (all[1] - all[0]) / std::uint64_t(r.processes) : 0) + 1;
+  return r;
+}
+
+/// The vertices in increasing id (ids distinct): the identity where the
+/// numbering follows the ids already, as partitioners number parts.
+inline std::vector<std::uint32_t> order_by_id(const std::vector<std::uint64_t>& id)
+{
+  std::vector<std::uint32_t> by_id(id.size());
+  for(std::size_t i = 0; i < id.size(); ++i)
+    by_id[i] = std::uint32_t(i);
+  if(!std::is_sorted(id.begin(), id.end())) {
+    std::vector<std::pair<std::uint64_t, std::uint32_t> > pairs(id.size());
+    for(std::size_t i = 0; i < id.size(); ++i)
+      pairs[i] = {id[i], std::uint32_t(i)};
+    std::sort(pairs.begin(), pairs.end());
+    for(std::size_t k = 0; k < id.size(); ++k)
+      by_id[k] = pairs[k].second;
+  }
+  return by_id;
+}
 
 struct Holder
 {
@@ -79,29 +127,38 @@ struct Vertex_copies
   }
 };
 
-/// Collective. `id[i]` is the global id of vertex i, distinct on this process.
-inline Vertex_copies find_vertex_copies(MPI_Comm comm, const std::vector<std::uint64_t>& id)
+/// Collective. `id[i]` is the global id of vertex i, distinct on this
+/// process, and `by_id` the vertices in increasing id.
+inline Vertex_copies find_vertex_copies(MPI_Comm comm, const std::vector<std::uint64_t>& id,
+                                        const std::vector<std::uint32_t>& by_id)
 {
   const int p = size_of(comm), r = rank_of(comm);
   const std::size_t n = id.size();
-  std::vector<std::uint32_t> by_id(n);
-  for(std::size_t i = 0; i < n; ++i)
-    by_id[i] = std::uint32_t(i);
-  std::sort(by_id.begin(), by_id.end(), [&](std::uint32_t a, std::uint32_t b) { return id[a] < id[b]; });
-
+  const Id_ranges ranges = id_ranges(comm, id, by_id);
   std::vector<std::vector<std::uint64_t> > to_home(p);
   for(const std::uint32_t i : by_id)
-    to_home[home_of(id[i], p)].push_back(id[i]);
+    to_home[ranges.home(id[i])].push_back(id[i]);
   const std::vector<std::vector<std::uint64_t> > at_home = all_to_all(comm, to_home);
   to_home = {};
 
+  // One sorted run per sender, merged (ties by sender, which comes in order).
   Vertex_copies c;
   std::vector<Holder> holders;
-  for(int q = 0; q < p; ++q)
+  std::vector<std::size_t> run_begin{0};
+  for(int q = 0; q < p; ++q) {
     for(const std::uint64_t x : at_home[q])
       holders.push_back({x, q});
-  std::sort(holders.begin(), holders.end(),
-            [](const Holder& a, const Holder& b) { return a.id < b.id || (a.id == b.id && a.process < b.process); });
+    run_begin.push_back(holders.size());
+  }
+  const auto before = [](const Holder& a, const Holder& b) {
+    return a.id < b.id || (a.id == b.id && a.process < b.process);
+  };
+  for(std::size_t step = 1; step < std::size_t(p); step *= 2)
+    for(std::size_t q = 0; q + step < std::size_t(p); q += 2 * step)
+      std::inplace_merge(holders.begin() + std::ptrdiff_t(run_begin[q]),
+                         holders.begin() + std::ptrdiff_t(run_begin[q + step]),
+                         holders.begin() + std::ptrdiff_t(run_begin[(std::min)(q + 2 * step, std::size_t(p))]),
+                         before);
   std::vector<std::vector<Holder> > answers(p);
   for(std::size_t a = 0; a < holders.size();) {
     std::size_t b = a + 1;

@@ -33,14 +33,17 @@ struct Failure
 
   std::vector<unsigned char> bytes() const
   {
-    std::vector<unsigned char> out;
-    const auto put = [&out](const void* data, std::size_t n) {
-      const auto* p = static_cast<const unsigned char*>(data);
-      out.insert(out.end(), p, p + n);
+    const std::uint64_t header[5] = {invalid_input ? 1u : 0u, message.size(), parameter.size(), position.size(),
+                                     vertex};
+    std::vector<unsigned char> out(sizeof header + message.size() + parameter.size() +
+                                   position.size() * sizeof(double));
+    std::size_t at = 0;
+    const auto put = [&out, &at](const void* data, std::size_t n) {
+      if(n > 0)
+        std::memcpy(out.data() + at, data, n);
+      at += n;
     };
-    const std::uint64_t header[4] = {invalid_input ? 1u : 0u, message.size(), parameter.size(), position.size()};
     put(header, sizeof header);
-    put(&vertex, sizeof vertex);
     put(message.data(), message.size());
     put(parameter.data(), parameter.size());
     put(position.data(), position.size() * sizeof(double));
@@ -50,14 +53,14 @@ struct Failure
   static Failure from_bytes(const std::vector<unsigned char>& in)
   {
     Failure f;
-    std::uint64_t header[4];
+    std::uint64_t header[5];
     std::size_t at = 0;
     const auto get = [&](void* data, std::size_t n) {
-      std::memcpy(data, in.data() + at, n);
+      if(n > 0)
+        std::memcpy(data, in.data() + at, n);
       at += n;
     };
     get(header, sizeof header);
-    get(&f.vertex, sizeof f.vertex);
     f.invalid_input = header[0] != 0;
     f.message.resize(std::size_t(header[1]));
     get(&f.message[0], f.message.size());
@@ -65,6 +68,7 @@ struct Failure
     get(&f.parameter[0], f.parameter.size());
     f.position.resize(std::size_t(header[3]));
     get(f.position.data(), f.position.size() * sizeof(double));
+    f.vertex = header[4];
     return f;
   }
 

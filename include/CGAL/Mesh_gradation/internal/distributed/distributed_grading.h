@@ -98,9 +98,11 @@ struct Distributed_call
   }
 
   /// The global id of each vertex of a snapshot, checked: readable, not the
-  /// value reserved for none, distinct on this process. A local step.
+  /// value reserved for none, distinct on this process. A local step; sets
+  /// `by_id` to the vertices in increasing id.
   template <class Snapshot>
-  std::vector<std::uint64_t> global_ids(const Snapshot& s, const char* function_name) const
+  std::vector<std::uint64_t> global_ids(const Snapshot& s, const char* function_name,
+                                        std::vector<std::uint32_t>& by_id) const
   {
     const std::size_t n = s.number_of_vertices();
     std::vector<std::uint64_t> id(n);
@@ -119,15 +121,16 @@ struct Distributed_call
       if(id[i] == (std::numeric_limits<std::uint64_t>::max)())
         throw missing(i, "its value is 2^64 - 1, which stands for none");
     }
-    std::vector<std::uint32_t> by_id(n);
-    for(std::size_t i = 0; i < n; ++i)
-      by_id[i] = std::uint32_t(i);
-    std::sort(by_id.begin(), by_id.end(), [&](std::uint32_t a, std::uint32_t b) {
-      return id[a] < id[b] || (id[a] == id[b] && s.number_in_graph(a) < s.number_in_graph(b));
-    });
+    by_id = order_by_id(id);
     for(std::size_t k = 1; k < n; ++k)
       if(id[by_id[k]] == id[by_id[k - 1]]) {
-        const std::size_t first = by_id[k - 1], second = by_id[k];
+        // The first two of the vertices with this id, in the graph's order.
+        std::vector<std::size_t> same{by_id[k - 1]};
+        for(std::size_t j = k; j < n && id[by_id[j]] == id[by_id[k]]; ++j)
+          same.push_back(by_id[j]);
+        std::sort(same.begin(), same.end(),
+                  [&](std::size_t a, std::size_t b) { return s.number_in_graph(a) < s.number_in_graph(b); });
+        const std::size_t first = same[0], second = same[1];
         const auto& p = s.graph.position[second];
         throw Invalid_input_error(
           std::string(function_name) + ": " + describe_vertex(s.number_in_graph(second), p) + " and " +
@@ -266,12 +269,13 @@ Gradation_report grade_sizes(const Graph& g, SizeMap sizes, const NamedParameter
 
   std::optional<Grading> grading;
   std::vector<std::uint64_t> id;
+  std::vector<std::uint32_t> by_id;
   call.collectively([&] {
     grading.emplace(g, sizes, np, function_name);
-    id = call.global_ids(grading->snapshot(), function_name);
+    id = call.global_ids(grading->snapshot(), function_name, by_id);
   });
   const auto& s = grading->snapshot();
-  const Vertex_copies copies = find_vertex_copies(call.comm, id);
+  const Vertex_copies copies = find_vertex_copies(call.comm, id, by_id);
   const std::uint64_t edges = count_distinct_edges(call.comm, s.graph, id, copies);
   std::vector<double>& h = grading->sizes();
   typedef Copy_record<D, 1> Record;
@@ -342,12 +346,13 @@ Gradation_report grade_metrics(const Graph& g, MetricMap metrics, const NamedPar
   // One path for all: the exact per-axis path only if every part is diagonal.
   per_axis = all_of_processes(call.comm, per_axis);
   std::vector<std::uint64_t> id;
+  std::vector<std::uint32_t> by_id;
   call.collectively([&] {
     grading->prepare(per_axis);
-    id = call.global_ids(grading->snapshot(), function_name);
+    id = call.global_ids(grading->snapshot(), function_name, by_id);
   });
   const auto& s = grading->snapshot();
-  const Vertex_copies copies = find_vertex_copies(call.comm, id);
+  const Vertex_copies copies = find_vertex_copies(call.comm, id, by_id);
   const std::uint64_t edges = count_distinct_edges(call.comm, s.graph, id, copies);
   typedef Copy_record<D, D * D> Record;
   call.template check_copies<Record>(
