@@ -19,6 +19,8 @@
 //    row-major; a 2D tensor is padded to 3x3 with 1 on the z diagonal, so that
 //    ParaView's tensor glyphs stay flat discs of the right shape) and
 //    "aspect_ratio" sqrt(lambda_max / lambda_min); "modified" (UInt8) if given;
+//    the cell array "process" if given (one piece of a distributed run);
+//  - write_pvtu(): the .pvtu file that makes such pieces one dataset;
 //  - write_edge_vtu(): the given edges as line cells (VTK_LINE) on the mesh's
 //    points, with one Float64 cell array per named per-edge quantity (for
 //    instance gamma before and after a gradation).
@@ -65,6 +67,7 @@ namespace internal {
 struct Vtu_point_arrays
 {
   std::vector<double> size, aspect_ratio, metric9; // the last two are empty for a scalar field
+  bool metric_field = false; // whether to write metric9 and aspect_ratio (also when they hold no point)
 };
 
 inline void append_data_array(std::string& out, const char* type, const char* name, int components,
@@ -166,7 +169,7 @@ inline void write_vtu(const std::string& file_name, const Medit_mesh& mesh, cons
   cells.append(out);
   out += "      <PointData Scalars=\"size\">\n";
   append_data_array(out, "Float64", "size", 1, point_arrays.size);
-  if(!point_arrays.metric9.empty()) {
+  if(point_arrays.metric_field) {
     append_data_array(out, "Float64", "metric", 9, point_arrays.metric9);
     append_data_array(out, "Float64", "aspect_ratio", 1, point_arrays.aspect_ratio);
   }
@@ -214,6 +217,7 @@ void write_vtu(const std::string& file_name, const Medit_mesh& mesh,
 {
   static_assert(D == 2 || D == 3, "write_vtu: D is 2 or 3");
   internal::Vtu_point_arrays a;
+  a.metric_field = true;
   a.size.reserve(metrics.size());
   a.aspect_ratio.reserve(metrics.size());
   a.metric9.reserve(9 * metrics.size());
