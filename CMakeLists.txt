@@ -44,12 +44,20 @@ target_compile_options(mesh_gradation_project_flags INTERFACE -Wall -Wextra
   $<$<BOOL:${MESH_GRADATION_WARNINGS_AS_ERRORS}>:-Werror>)
 
 set(MESH_GRADATION_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+# The Medit files of the tests, which the tool's tests read too.
+set(MESH_GRADATION_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+# The examples' headers that tests and benchmarks include (the structured cube, the pipes domain).
+set(MESH_GRADATION_EXAMPLES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/examples/Mesh_gradation")
 
 if(BUILD_TESTING)
   add_subdirectory(test)
 endif()
+# CGAL's layout: the examples the manual cites, then the command-line tool and the
+# drawer of the manual's pictures, each in a folder of its own.
 if(MESH_GRADATION_BUILD_EXAMPLES)
-  add_subdirectory(examples)
+  add_subdirectory(examples/Mesh_gradation)
+  add_subdirectory(examples/Mesh_gradation_tool)
+  add_subdirectory(examples/Mesh_gradation_figures)
 endif()
 if(MESH_GRADATION_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)

@@ -6,33 +6,33 @@ add_executable(bench_size_field bench_size_field.cpp)
 target_link_libraries(bench_size_field PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
 
 add_executable(bench_metric_field bench_metric_field.cpp)
-target_include_directories(bench_metric_field PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+target_include_directories(bench_metric_field PRIVATE ${MESH_GRADATION_EXAMPLES_DIR})
 target_link_libraries(bench_metric_field PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
 
 add_executable(bench_eigensolver bench_eigensolver.cpp)
 target_link_libraries(bench_eigensolver PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
 
 add_executable(bench_local_regrading bench_local_regrading.cpp)
-target_include_directories(bench_local_regrading PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+target_include_directories(bench_local_regrading PRIVATE ${MESH_GRADATION_EXAMPLES_DIR})
 target_link_libraries(bench_local_regrading PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
 
 add_executable(bench_sizing_field bench_sizing_field.cpp)
-target_include_directories(bench_sizing_field PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+target_include_directories(bench_sizing_field PRIVATE ${MESH_GRADATION_EXAMPLES_DIR})
 target_link_libraries(bench_sizing_field PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
 
 add_executable(bench_baselines bench_baselines.cpp)
-target_include_directories(bench_baselines PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+target_include_directories(bench_baselines PRIVATE ${MESH_GRADATION_EXAMPLES_DIR})
 target_link_libraries(bench_baselines PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
 
 # The general traversal of tensor fields, on cubes, Delaunay and Mesh_3 meshes (TBB for --threads > 1).
 add_executable(bench_traversal bench_traversal.cpp)
-target_include_directories(bench_traversal PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+target_include_directories(bench_traversal PRIVATE ${MESH_GRADATION_EXAMPLES_DIR})
 target_link_libraries(bench_traversal PRIVATE CGAL::Mesh_gradation $<TARGET_NAME_IF_EXISTS:CGAL::TBB_support> mesh_gradation_project_flags)
 
 # The parallel traversal against the serial one (needs TBB).
 if(TARGET CGAL::TBB_support)
   add_executable(bench_parallel bench_parallel.cpp)
-  target_include_directories(bench_parallel PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+  target_include_directories(bench_parallel PRIVATE ${MESH_GRADATION_EXAMPLES_DIR})
   target_link_libraries(bench_parallel PRIVATE CGAL::Mesh_gradation CGAL::TBB_support mesh_gradation_project_flags)
 endif()
 

@@ -19,18 +19,17 @@ mathjax_dir=${MATHJAX_DIR:-/usr/share/javascript/mathjax}
 mkdir -p "$output_dir"
 output_dir=$(cd "$output_dir" && pwd)
 
-# The manual cites the examples as Mesh_gradation/<file>, as CGAL's manuals do;
-# they live in examples/, so doxygen reads them through a link of that name.
-example_dir=$(mktemp -d)
-trap 'rm -rf "$example_dir"' EXIT
-ln -s "$source_dir/examples" "$example_dir/Mesh_gradation"
+# The manual cites the examples as Mesh_gradation/<file>, as CGAL's manuals do:
+# they are in examples/Mesh_gradation/, and the Doxyfile's EXAMPLE_PATH is examples/.
+work_dir=$(mktemp -d)
+trap 'rm -rf "$work_dir"' EXIT
 
 log="$output_dir/doxygen_warnings.log"   # WARN_LOGFILE of the Doxyfile
-messages="$example_dir/doxygen_messages.log"
+messages="$work_dir/doxygen_messages.log"
 rm -f "$log"
 status=0
 (cd "$source_dir" &&
-  MG_SOURCE_DIR="$source_dir" MG_OUTPUT_DIR="$output_dir" MG_EXAMPLE_DIR="$example_dir" \
+  MG_SOURCE_DIR="$source_dir" MG_OUTPUT_DIR="$output_dir" \
     doxygen doc/Doxyfile) > "$messages" 2>&1 || status=$?
 
 # WARN_AS_ERROR=FAIL_ON_WARNINGS makes doxygen exit non-zero on a warning; the

@@ -3,7 +3,7 @@ function(mesh_gradation_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags ${ARGN})
   target_compile_definitions(${name} PRIVATE MESH_GRADATION_DATA_DIR="${MESH_GRADATION_DATA_DIR}")
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+  target_include_directories(${name} PRIVATE ${MESH_GRADATION_EXAMPLES_DIR})
   add_test(NAME ${name} COMMAND ${name})
   set_property(GLOBAL APPEND PROPERTY MESH_GRADATION_TEST_TARGETS ${name})
 endfunction()
@@ -34,10 +34,11 @@ endif()
 
 # Medit and VTU files, and the command-line tool run on test/data (when the examples are built).
 mesh_gradation_test(test_io)
-target_compile_definitions(test_io PRIVATE MESH_GRADATION_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+target_include_directories(test_io PRIVATE ${PROJECT_SOURCE_DIR}/examples/Mesh_gradation_tool) # medit_measures.h
+target_compile_definitions(test_io PRIVATE MESH_GRADATION_TEST_DATA_DIR="${MESH_GRADATION_TEST_DATA_DIR}"
                                            MESH_GRADATION_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_io_output")
 if(MESH_GRADATION_BUILD_EXAMPLES)
-  # The target is defined later (examples/), which add_dependencies and $<TARGET_FILE> allow.
+  # The target is defined later (examples/Mesh_gradation_tool/), which add_dependencies and $<TARGET_FILE> allow.
   target_compile_definitions(test_io PRIVATE MESH_GRADATION_TOOL="$<TARGET_FILE:mesh_gradation>")
   add_dependencies(test_io mesh_gradation)
 endif()
@@ -72,13 +73,13 @@ else()
   message(STATUS "Mesh_gradation: no python3 with VTK (apt-get install python3-vtk9), test vtu_read_by_vtk not run")
 endif()
 
-# The gmsh MSH writer, then gmsh as a client (examples/gmsh_background_field.cpp): skipped when
+# The gmsh MSH writer, then gmsh as a client (examples/Mesh_gradation/gmsh_background_field.cpp): skipped when
 # gmsh is not installed.
 mesh_gradation_test(test_gmsh_msh)
 target_compile_definitions(test_gmsh_msh PRIVATE MESH_GRADATION_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_gmsh_msh_output")
 if(MESH_GRADATION_BUILD_EXAMPLES)
   add_test(NAME gmsh_pipeline COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:gmsh_background_field>
-           -DGEO=${PROJECT_SOURCE_DIR}/examples/gmsh_layer.geo -DWORK=${CMAKE_CURRENT_BINARY_DIR}/gmsh_pipeline
+           -DGEO=${MESH_GRADATION_EXAMPLES_DIR}/gmsh_layer.geo -DWORK=${CMAKE_CURRENT_BINARY_DIR}/gmsh_pipeline
            -P ${CMAKE_CURRENT_SOURCE_DIR}/gmsh_pipeline.cmake)
   set_tests_properties(gmsh_pipeline PROPERTIES SKIP_RETURN_CODE 77 LABELS example)
   set_property(GLOBAL APPEND PROPERTY MESH_GRADATION_RUN_EXAMPLES gmsh_background_field.cpp)

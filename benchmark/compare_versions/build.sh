@@ -8,10 +8,10 @@ set -euo pipefail
 old=$1
 out=${2:-compare_versions}
 here=$(cd "$(dirname "$0")" && pwd)
-repo=$(cd "$here/../.." && pwd)
+repo=$(git -C "$here" rev-parse --show-toplevel)
 tmp=$(mktemp -d)
 flags="-DBOOST_ALL_NO_LIB -DCGAL_LINKED_WITH_TBB -DCGAL_USE_GMPXX=1 -DNOMINMAX -O3 -DNDEBUG -frounding-math -std=c++17
-       -isystem /usr/include/eigen3 -I$repo/examples"
+       -isystem /usr/include/eigen3 -I$repo/examples/Mesh_gradation"
 c++ $flags -DOLD_VERSION -I"$old/include" -c "$here/calls.cpp" -o "$tmp/old.o" &
 old_job=$!
 c++ $flags -I"$repo/include" -c "$here/calls.cpp" -o "$tmp/new.o"

@@ -1,4 +1,4 @@
-# Every example is built and run by CTest.
+# The examples the manual cites: each is built and run by CTest.
 function(mesh_gradation_example name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
@@ -26,31 +26,9 @@ if(BUILD_TESTING)
 endif()
 mesh_gradation_example(compare_gradation_laws)
 mesh_gradation_example(mesh_3_graded_sizing ${MESH_GRADATION_DATA_DIR}/elephant.off)
-mesh_gradation_example(draw_metric_ellipses ${CMAKE_CURRENT_BINARY_DIR}/fig)
-add_executable(gmsh_background_field gmsh_background_field.cpp) # run by the test gmsh_pipeline (test/)
+# Run by the test gmsh_pipeline (test/), which needs gmsh.
+add_executable(gmsh_background_field gmsh_background_field.cpp)
 target_link_libraries(gmsh_background_field PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
-
-# The command-line tool: grades a Medit .sol on its .mesh (mesh_gradation --help).
-add_executable(mesh_gradation mesh_gradation_tool.cpp)
-target_link_libraries(mesh_gradation PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
-install(TARGETS mesh_gradation RUNTIME DESTINATION bin)
-if(BUILD_TESTING)
-  set(MESH_GRADATION_TEST_DATA ${PROJECT_SOURCE_DIR}/test/data)
-  add_test(NAME tool_help COMMAND mesh_gradation --help)
-  set_tests_properties(tool_help PROPERTIES PASS_REGULAR_EXPRESSION "Usage: mesh_gradation")
-  set_property(GLOBAL APPEND PROPERTY MESH_GRADATION_RUN_EXAMPLES mesh_gradation_tool.cpp)
-  add_test(NAME tool_report COMMAND mesh_gradation ${MESH_GRADATION_TEST_DATA}/cube.mesh
-                                    ${MESH_GRADATION_TEST_DATA}/cube_metric.sol --gradation-ratio 2 --report-only)
-  set_tests_properties(tool_report PROPERTIES PASS_REGULAR_EXPRESSION "modified vertices +[1-9]")
-  # Bad input: non-zero exit and one line naming the file and the line.
-  add_test(NAME tool_bad_input COMMAND mesh_gradation ${MESH_GRADATION_TEST_DATA}/square.mesh
-                                       ${MESH_GRADATION_TEST_DATA}/square_not_positive.sol --report-only)
-  set_tests_properties(tool_bad_input PROPERTIES WILL_FAIL TRUE)
-  add_test(NAME tool_bad_input_message COMMAND mesh_gradation ${MESH_GRADATION_TEST_DATA}/square.mesh
-                                               ${MESH_GRADATION_TEST_DATA}/square_not_positive.sol --report-only)
-  set_tests_properties(tool_bad_input_message PROPERTIES
-    PASS_REGULAR_EXPRESSION "square_not_positive.sol:9: the tensor of vertex 4 of 9 is not positive definite")
-endif()
 
 # Every example that the manual cites (the \example lines of
 # doc/Mesh_gradation/examples.txt; doxygen refuses a citation of any other) must be
@@ -75,7 +53,7 @@ if(BUILD_TESTING AND EXISTS ${PROJECT_SOURCE_DIR}/doc/Mesh_gradation/examples.tx
     endif()
     if(NOT run)
       message(FATAL_ERROR "doc/Mesh_gradation/examples.txt cites ${cited_file}, which no test builds and runs "
-                          "(add it to examples/CMakeLists.txt)")
+                          "(add it to examples/Mesh_gradation/CMakeLists.txt)")
     endif()
   endforeach()
 endif()
