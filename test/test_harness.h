@@ -3,10 +3,13 @@
 //
 // A minimal test harness: each test executable holds several named cases;
 // a case fails if any check fails or if it throws. main() prints one line per
-// case and returns non-zero if any failed.
+// case and returns non-zero if any failed. expect_error() catches the package's
+// error for the tests of bad input.
 
 #ifndef MESH_GRADATION_TEST_HARNESS_H
 #define MESH_GRADATION_TEST_HARNESS_H
+
+#include <CGAL/Mesh_gradation/Invalid_input_error.h>
 
 #include <algorithm>
 #include <cmath>
@@ -71,6 +74,22 @@ inline int run_all(int argc, char** argv)
   }
   std::cout << passed << " passed, " << failed << " failed\n";
   return failed == 0 && passed > 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
+
+/// Runs `f`. `thrown` says whether it threw a `CGAL::Mesh_gradation::Invalid_input_error`;
+/// the error is returned, so that its message and fields can be checked (an empty one
+/// if nothing was thrown).
+template <class F>
+CGAL::Mesh_gradation::Invalid_input_error expect_error(F&& f, bool& thrown)
+{
+  thrown = false;
+  try {
+    f();
+  } catch(const CGAL::Mesh_gradation::Invalid_input_error& e) {
+    thrown = true;
+    return e;
+  }
+  return CGAL::Mesh_gradation::Invalid_input_error("", "");
 }
 
 } // namespace test_harness

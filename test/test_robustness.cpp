@@ -120,18 +120,7 @@ namespace {
 const double nan_value = std::numeric_limits<double>::quiet_NaN();
 const double inf_value = std::numeric_limits<double>::infinity();
 
-template <class F>
-MG::Invalid_input_error expect_error(F&& f, bool& thrown)
-{
-  thrown = false;
-  try {
-    f();
-  } catch(const MG::Invalid_input_error& e) {
-    thrown = true;
-    return e;
-  }
-  return MG::Invalid_input_error("", "");
-}
+using test_harness::expect_error;
 
 // Bitwise equality (NaN == NaN, -0 != +0): "the caller's map unchanged".
 template <class T>

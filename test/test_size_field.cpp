@@ -267,20 +267,7 @@ TEST_CASE("exact kernel points and float sizes")
 
 // ---- bad input: a clear error naming the culprit, the caller's map unchanged ----
 
-namespace {
-template <class F>
-MG::Invalid_input_error expect_error(F&& f, bool& thrown)
-{
-  thrown = false;
-  try {
-    f();
-  } catch(const MG::Invalid_input_error& e) {
-    thrown = true;
-    return e;
-  }
-  return MG::Invalid_input_error("", "");
-}
-} // namespace
+using test_harness::expect_error;
 
 TEST_CASE("bad gradation ratio: 1, 0.5, NaN, infinity")
 {
