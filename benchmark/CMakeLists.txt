@@ -3,6 +3,7 @@
 # compare_versions/ is built by its own script: it compiles two versions of the
 # headers, this checkout's and an older one's, into one program.
 add_executable(bench_size_field bench_size_field.cpp)
+target_include_directories(bench_size_field PRIVATE ${MESH_GRADATION_EXAMPLES_DIR})
 target_link_libraries(bench_size_field PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
 
 add_executable(bench_metric_field bench_metric_field.cpp)

@@ -27,6 +27,7 @@
 #include "structured_cube_mesh.h"
 
 #include "baselines.h"
+#include "command_line.h"
 #include "measurement.h"
 
 #include <CGAL/Mesh_gradation.h>
@@ -63,46 +64,26 @@ struct Options
   bool rotated = false; // --field rotated: every tensor turned by the same rotation R
 };
 
-[[noreturn]] void usage(const char* program)
-{
-  std::fprintf(stderr,
-               "usage: %s [--n 32,64] [--gammas 1.5,2] [--runs 5] [--baseline-runs 5] [--max-sweeps 100000]\n"
-               "          [--field diagonal|rotated]\n",
-               program);
-  std::exit(2);
-}
-
 Options parse(int argc, char** argv)
 {
   Options o;
-  for(int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if(i + 1 >= argc)
-      usage(argv[0]);
-    const std::string value = argv[++i];
-    if(a == "--n")
-      o.n = measurement::parse_list(value);
-    else if(a == "--gammas")
-      o.gammas = measurement::parse_list(value);
-    else if(a == "--runs")
-      o.runs = std::atoi(value.c_str());
-    else if(a == "--baseline-runs")
-      o.baseline_runs = std::atoi(value.c_str());
-    else if(a == "--field" && (value == "diagonal" || value == "rotated"))
-      o.rotated = value == "rotated";
-    else if(a == "--max-sweeps")
-      o.max_sweeps = std::size_t(std::atol(value.c_str()));
-    else
-      usage(argv[0]);
-  }
-  if(o.runs < 1 || o.baseline_runs < 1 || o.gammas.empty() || o.n.empty() || o.max_sweeps < 1)
-    usage(argv[0]);
-  for(double n : o.n)
-    if(n < 1)
-      usage(argv[0]);
-  for(double g : o.gammas)
-    if(!(g > 1))
-      usage(argv[0]);
+  measurement::Command_line(argc, argv,
+                            "[--n 32,64] [--gammas 1.5,2] [--runs 5] [--baseline-runs 5] [--max-sweeps 100000]\n"
+                            "          [--field diagonal|rotated]")
+    .option("--n", o.n)
+    .option("--gammas", o.gammas)
+    .option("--runs", o.runs)
+    .option("--baseline-runs", o.baseline_runs)
+    .option("--max-sweeps", o.max_sweeps)
+    .custom("--field",
+            [&o](const std::string& v) {
+              o.rotated = v == "rotated";
+              return v == "diagonal" || v == "rotated";
+            })
+    .parse()
+    .require(o.runs >= 1 && o.baseline_runs >= 1 && o.max_sweeps >= 1, "--runs, --baseline-runs and --max-sweeps must be at least 1")
+    .require(std::all_of(o.n.begin(), o.n.end(), [](double n) { return n >= 1; }), "--n must be at least 1")
+    .require(std::all_of(o.gammas.begin(), o.gammas.end(), [](double g) { return g > 1; }), "--gammas must be greater than 1");
   return o;
 }
 

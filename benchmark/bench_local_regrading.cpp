@@ -34,6 +34,7 @@
 
 #include "structured_cube_mesh.h"
 
+#include "command_line.h"
 #include "measurement.h"
 
 #include <CGAL/Mesh_gradation.h>
@@ -107,57 +108,27 @@ struct Options
   unsigned seed = 20260101;
 };
 
-[[noreturn]] void usage(const char* program)
-{
-  std::fprintf(stderr,
-               "usage: %s [--mesh cube|delaunay|both] [--n 100] [--points 1000000] [--gammas 1.5,2]\n"
-               "          [--fraction 0.01] [--pick random,ball] [--runs 3] [--seed S]\n"
-               "  --pick: which vertices change: random (default) and/or ball (the nearest to a random vertex)\n",
-               program);
-  std::exit(2);
-}
-
 Options parse(int argc, char** argv)
 {
   Options o;
-  for(int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if(i + 1 >= argc)
-      usage(argv[0]);
-    const std::string value = argv[++i];
-    if(a == "--mesh")
-      o.mesh = value;
-    else if(a == "--n")
-      o.n = std::atoi(value.c_str());
-    else if(a == "--points")
-      o.points = std::size_t(std::atof(value.c_str()));
-    else if(a == "--fraction")
-      o.fraction = std::atof(value.c_str());
-    else if(a == "--pick") {
-      o.picks.clear();
-      std::stringstream list(value);
-      std::string item;
-      while(std::getline(list, item, ','))
-        o.picks.push_back(item);
-    } else if(a == "--runs")
-      o.runs = std::atoi(value.c_str());
-    else if(a == "--seed")
-      o.seed = unsigned(std::atol(value.c_str()));
-    else if(a == "--gammas") {
-      o.gammas.clear();
-      std::stringstream list(value);
-      std::string item;
-      while(std::getline(list, item, ','))
-        o.gammas.push_back(std::atof(item.c_str()));
-    } else
-      usage(argv[0]);
-  }
-  if((o.mesh != "cube" && o.mesh != "delaunay" && o.mesh != "both") || o.n < 1 || o.points < 4 ||
-     o.runs < 1 || o.gammas.empty() || !(o.fraction > 0 && o.fraction <= 1) || o.picks.empty())
-    usage(argv[0]);
-  for(const std::string& pick : o.picks)
-    if(pick != "random" && pick != "ball")
-      usage(argv[0]);
+  measurement::Command_line(argc, argv,
+                            "[--mesh cube|delaunay|both] [--n 100] [--points 1000000] [--gammas 1.5,2]\n"
+                            "          [--fraction 0.01] [--pick random,ball] [--runs 3] [--seed S]\n"
+                            "  --pick: which vertices change: random (default) and/or ball (the nearest to a random vertex)")
+    .choice("--mesh", o.mesh, {"cube", "delaunay", "both"})
+    .option("--n", o.n)
+    .option("--points", o.points)
+    .option("--fraction", o.fraction)
+    .option("--pick", o.picks)
+    .option("--runs", o.runs)
+    .option("--seed", o.seed)
+    .option("--gammas", o.gammas)
+    .parse()
+    .require(o.n >= 1 && o.points >= 4 && o.runs >= 1, "--n and --runs must be at least 1, --points at least 4")
+    .require(o.fraction > 0 && o.fraction <= 1, "--fraction must be in (0, 1]")
+    .require(std::all_of(o.picks.begin(), o.picks.end(),
+                         [](const std::string& p) { return p == "random" || p == "ball"; }),
+             "--pick takes random and ball");
   return o;
 }
 

@@ -19,6 +19,7 @@
 
 #include "structured_cube_mesh.h"
 
+#include "command_line.h"
 #include "measurement.h"
 
 #include <CGAL/Mesh_gradation.h>
@@ -88,50 +89,26 @@ struct Options
   unsigned seed = 20260101;
 };
 
-[[noreturn]] void usage(const char* program)
-{
-  std::fprintf(stderr,
-               "usage: %s [--mesh cube|delaunay|both] [--n 32,64,100] [--points 100000,1000000]\n"
-               "          [--gammas 1.5,2,3] [--runs R] [--scalar-runs S] [--seed S]\n"
-               "  --runs 0 (default): 3 runs for meshes of >= 1M vertices, 5 otherwise\n"
-               "  --scalar-runs: runs of the scalar grade_size_field (default: as --runs; 0 skips)\n",
-               program);
-  std::exit(2);
-}
-
 Options parse(int argc, char** argv)
 {
   Options o;
-  for(int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if(i + 1 >= argc)
-      usage(argv[0]);
-    const std::string value = argv[++i];
-    if(a == "--mesh")
-      o.mesh = value;
-    else if(a == "--n")
-      o.n = measurement::parse_list(value);
-    else if(a == "--points")
-      o.points = measurement::parse_list(value);
-    else if(a == "--gammas")
-      o.gammas = measurement::parse_list(value);
-    else if(a == "--runs")
-      o.runs = std::atoi(value.c_str());
-    else if(a == "--scalar-runs")
-      o.scalar_runs = std::atoi(value.c_str());
-    else if(a == "--seed")
-      o.seed = unsigned(std::atol(value.c_str()));
-    else
-      usage(argv[0]);
-  }
-  if((o.mesh != "cube" && o.mesh != "delaunay" && o.mesh != "both") || o.gammas.empty() || o.runs < 0)
-    usage(argv[0]);
-  for(double n : o.n)
-    if(n < 1)
-      usage(argv[0]);
-  for(double p : o.points)
-    if(p < 4)
-      usage(argv[0]);
+  measurement::Command_line(argc, argv,
+                            "[--mesh cube|delaunay|both] [--n 32,64,100] [--points 100000,1000000]\n"
+                            "          [--gammas 1.5,2,3] [--runs R] [--scalar-runs S] [--seed S]\n"
+                            "  --runs 0 (default): 3 runs for meshes of >= 1M vertices, 5 otherwise\n"
+                            "  --scalar-runs: runs of the scalar grade_size_field (default: as --runs; 0 skips)")
+    .choice("--mesh", o.mesh, {"cube", "delaunay", "both"})
+    .option("--n", o.n)
+    .option("--points", o.points)
+    .option("--gammas", o.gammas)
+    .option("--runs", o.runs)
+    .option("--scalar-runs", o.scalar_runs)
+    .option("--seed", o.seed)
+    .parse()
+    .require(o.runs >= 0, "--runs must not be negative")
+    .require(std::all_of(o.n.begin(), o.n.end(), [](double n) { return n >= 1; }), "--n must be at least 1")
+    .require(std::all_of(o.points.begin(), o.points.end(), [](double p) { return p >= 4; }),
+             "--points must be at least 4");
   return o;
 }
 

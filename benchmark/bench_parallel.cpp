@@ -32,6 +32,7 @@
 #include "structured_cube_mesh.h"
 
 #include "edge_list_mesh.h"
+#include "command_line.h"
 #include "measurement.h"
 #include "random_fields.h"
 
@@ -86,56 +87,33 @@ struct Options
   bool warm_heap = false;
 };
 
-[[noreturn]] void usage(const char* program)
-{
-  std::fprintf(stderr,
-               "usage: %s [--n 32,64,100,128] [--points 1000000] [--mesh3 file.off] [--mesh3-size s]\n"
-               "          [--fields size,example1,ellipsoids] [--gamma 1.5] [--runs 5] [--seed S]\n"
-               "          [--heap cold|warm]\n"
-               "  --n 0 / --points 0: no cube / no Delaunay; --mesh3-size: Mesh_3's cell size,\n"
-               "  relative to the domain's bounding-box diagonal\n",
-               program);
-  std::exit(2);
-}
-
 Options parse(int argc, char** argv)
 {
   Options o;
-  for(int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if(i + 1 >= argc)
-      usage(argv[0]);
-    const std::string value = argv[++i];
-    if(a == "--n")
-      o.n = parse_list(value);
-    else if(a == "--points")
-      o.points = parse_list(value);
-    else if(a == "--mesh3")
-      o.mesh3 = value;
-    else if(a == "--mesh3-size")
-      o.mesh3_size = std::atof(value.c_str());
-    else if(a == "--fields") {
-      o.fields.clear();
-      std::stringstream s(value);
-      std::string f;
-      while(std::getline(s, f, ','))
-        o.fields.push_back(f);
-    } else if(a == "--gamma")
-      o.gamma0 = std::atof(value.c_str());
-    else if(a == "--runs")
-      o.runs = std::atoi(value.c_str());
-    else if(a == "--seed")
-      o.seed = unsigned(std::atol(value.c_str()));
-    else if(a == "--heap" && (value == "cold" || value == "warm"))
-      o.warm_heap = value == "warm";
-    else
-      usage(argv[0]);
-  }
-  if(!(o.gamma0 > 1) || o.runs < 1 || !(o.mesh3_size > 0))
-    usage(argv[0]);
-  for(const std::string& f : o.fields)
-    if(f != "size" && f != "example1" && f != "ellipsoids")
-      usage(argv[0]);
+  std::string heap = "cold";
+  Command_line(argc, argv,
+               "[--n 32,64,100,128] [--points 1000000] [--mesh3 file.off] [--mesh3-size s]\n"
+               "          [--fields size,example1,ellipsoids] [--gamma 1.5] [--runs 5] [--seed S]\n"
+               "          [--heap cold|warm]\n"
+               "  --n 0 / --points 0: no cube / no Delaunay; --mesh3-size: Mesh_3's cell size,\n"
+               "  relative to the domain's bounding-box diagonal")
+    .option("--n", o.n)
+    .option("--points", o.points)
+    .option("--mesh3", o.mesh3)
+    .option("--mesh3-size", o.mesh3_size)
+    .option("--fields", o.fields)
+    .option("--gamma", o.gamma0)
+    .option("--runs", o.runs)
+    .option("--seed", o.seed)
+    .choice("--heap", heap, {"cold", "warm"})
+    .parse()
+    .require(o.gamma0 > 1, "--gamma must be greater than 1")
+    .require(o.runs >= 1, "--runs must be at least 1")
+    .require(o.mesh3_size > 0, "--mesh3-size must be positive")
+    .require(std::all_of(o.fields.begin(), o.fields.end(),
+                         [](const std::string& f) { return f == "size" || f == "example1" || f == "ellipsoids"; }),
+             "--fields takes size, example1 and ellipsoids");
+  o.warm_heap = heap == "warm";
   return o;
 }
 

@@ -4,8 +4,8 @@
 // Benchmark of grade_size_field() on the isotropic field of the seed paper's
 // example 1, h = min(hx, hy, hz) with hx = 0.005 if |x - 0.5| <= 0.01 else
 // 0.25, hy = 0.25, hz = 0.005 if |z - 0.5| <= 0.01 else 0.25, on
-//  - a structured tetrahedral unit cube given as a user mesh type (plain
-//    arrays, with its own Gradation_graph_traits specialization below), and
+//  - the structured tetrahedral unit cube of structured_cube_mesh.h, as a
+//    list of points and edges (edge_list_mesh.h: a user mesh type), and
 //  - a Delaunay_triangulation_3 of uniform random points in the unit cube.
 // For each gamma0 it measures the snapshot (CSR) construction, the full call,
 // the Dijkstra alone on a prebuilt snapshot, and the paper's first-in
@@ -16,6 +16,10 @@
 //                         [--runs R] [--baseline-runs B] [--gammas 1.5,2,3]
 //                         [--seed S]
 
+#include "structured_cube_mesh.h"
+
+#include "command_line.h"
+#include "edge_list_mesh.h"
 #include "measurement.h"
 
 #include <CGAL/Mesh_gradation.h>
@@ -50,77 +54,6 @@
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef K::Point_3 Point_3;
 namespace MG = CGAL::Mesh_gradation;
-
-// ---------------------------------------------------------------------------
-// The user mesh type: the unit cube cut into n^3 hexahedra, each split into 6
-// tetrahedra around its main diagonal (Kuhn / Freudenthal split). The
-// tetrahedra of a hexahedron are the paths 000 -> e_a -> e_a + e_b -> 111 over
-// the 6 orders (a, b, c) of the axes, so two corners are joined by an edge
-// exactly when one's offset dominates the other's: from each grid vertex,
-// edges go along the 7 directions (1,0,0), (0,1,0), (0,0,1), (1,1,0),
-// (1,0,1), (0,1,1), (1,1,1). Neighbouring hexahedra agree on the diagonal of
-// their common face, so this is a conforming mesh with (n+1)^3 vertices and
-// 3n(n+1)^2 + 3n^2(n+1) + n^3 edges (7.09 M for n = 100).
-
-struct Cube_mesh
-{
-  std::vector<Point_3> points;
-  std::vector<std::pair<std::uint32_t, std::uint32_t> > edges;
-
-  explicit Cube_mesh(int n)
-  {
-    const std::size_t m = std::size_t(n) + 1;
-    auto id = [m](std::size_t i, std::size_t j, std::size_t k) {
-      return std::uint32_t(i + m * (j + m * k));
-    };
-    points.reserve(m * m * m);
-    for(std::size_t k = 0; k < m; ++k)
-      for(std::size_t j = 0; j < m; ++j)
-        for(std::size_t i = 0; i < m; ++i)
-          points.emplace_back(double(i) / n, double(j) / n, double(k) / n);
-    static const int direction[7][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0},
-                                        {1, 0, 1}, {0, 1, 1}, {1, 1, 1}};
-    edges.reserve(std::size_t(3) * n * m * m + std::size_t(3) * n * n * m + std::size_t(n) * n * n);
-    for(std::size_t k = 0; k < m; ++k)
-      for(std::size_t j = 0; j < m; ++j)
-        for(std::size_t i = 0; i < m; ++i)
-          for(const auto& d : direction)
-            if(i + d[0] < m && j + d[1] < m && k + d[2] < m)
-              edges.emplace_back(id(i, j, k), id(i + d[0], j + d[1], k + d[2]));
-  }
-};
-
-/// Vertex number -> point, read only.
-struct Cube_point_map
-{
-  typedef std::size_t key_type;
-  typedef Point_3 value_type;
-  typedef const Point_3& reference;
-  typedef boost::readable_property_map_tag category;
-  const std::vector<Point_3>* points;
-  friend reference get(const Cube_point_map& map, std::size_t v) { return (*map.points)[v]; }
-};
-
-namespace CGAL {
-namespace Mesh_gradation {
-template <>
-struct Gradation_graph_traits<Cube_mesh>
-{
-  typedef std::size_t vertex_descriptor;
-  static auto vertices(const Cube_mesh& mesh)
-  {
-    return boost::irange<std::size_t>(0, mesh.points.size());
-  }
-  template <class F>
-  static void for_each_edge(const Cube_mesh& mesh, F&& f)
-  {
-    for(const auto& e : mesh.edges)
-      f(std::size_t(e.first), std::size_t(e.second));
-  }
-  static Cube_point_map vertex_point_map(const Cube_mesh& mesh) { return {&mesh.points}; }
-};
-} // namespace Mesh_gradation
-} // namespace CGAL
 
 // ---------------------------------------------------------------------------
 // The Delaunay triangulation: each vertex carries its number in the input, and
@@ -257,48 +190,23 @@ struct Options
   unsigned seed = 20260101;
 };
 
-[[noreturn]] void usage(const char* program)
-{
-  std::fprintf(stderr,
-               "usage: %s [--mesh cube|delaunay|both] [--n N] [--points P] [--runs R]\n"
-               "          [--baseline-runs B] [--gammas 1.5,2,3] [--seed S]\n"
-               "  defaults: --mesh both --n 100 --points 1000000 --runs 5 --baseline-runs 5\n",
-               program);
-  std::exit(2);
-}
-
 Options parse(int argc, char** argv)
 {
   Options o;
-  for(int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if(i + 1 >= argc)
-      usage(argv[0]);
-    const std::string value = argv[++i];
-    if(a == "--mesh")
-      o.mesh = value;
-    else if(a == "--n")
-      o.n = std::atoi(value.c_str());
-    else if(a == "--points")
-      o.points = std::size_t(std::atof(value.c_str()));
-    else if(a == "--runs")
-      o.runs = std::atoi(value.c_str());
-    else if(a == "--baseline-runs")
-      o.baseline_runs = std::atoi(value.c_str());
-    else if(a == "--seed")
-      o.seed = unsigned(std::atol(value.c_str()));
-    else if(a == "--gammas") {
-      o.gammas.clear();
-      std::stringstream list(value);
-      std::string item;
-      while(std::getline(list, item, ','))
-        o.gammas.push_back(std::atof(item.c_str()));
-    } else
-      usage(argv[0]);
-  }
-  if((o.mesh != "cube" && o.mesh != "delaunay" && o.mesh != "both") || o.n < 1 || o.points < 4 ||
-     o.runs < 1 || o.baseline_runs < 0 || o.gammas.empty())
-    usage(argv[0]);
+  measurement::Command_line(argc, argv,
+                            "[--mesh cube|delaunay|both] [--n N] [--points P] [--runs R]\n"
+                            "          [--baseline-runs B] [--gammas 1.5,2,3] [--seed S]\n"
+                            "  defaults: --mesh both --n 100 --points 1000000 --runs 5 --baseline-runs 5")
+    .choice("--mesh", o.mesh, {"cube", "delaunay", "both"})
+    .option("--n", o.n)
+    .option("--points", o.points)
+    .option("--runs", o.runs)
+    .option("--baseline-runs", o.baseline_runs)
+    .option("--seed", o.seed)
+    .option("--gammas", o.gammas)
+    .parse()
+    .require(o.n >= 1 && o.points >= 4 && o.runs >= 1 && o.baseline_runs >= 0,
+             "--n and --runs must be at least 1, --points at least 4, --baseline-runs not negative");
   return o;
 }
 
@@ -477,7 +385,7 @@ void bench_cube(const Options& o)
 {
   Memory_phase memory;
   const auto start = Clock::now();
-  const Cube_mesh mesh(o.n);
+  const Edge_list_mesh mesh = edge_list_of_numbered(Cube_mesh(o.n));
   const double build = seconds_since(start);
   const double build_peak = memory.peak();
   std::vector<double> input(mesh.points.size());
@@ -486,7 +394,7 @@ void bench_cube(const Options& o)
     input[i] = example_1_size(p.x(), p.y(), p.z());
   }
   std::vector<double> field = input;
-  bench_mesh("Cube, n = " + std::to_string(o.n) + " (user mesh type, Kuhn split)", mesh, input, field,
+  bench_mesh("Cube, n = " + std::to_string(o.n) + " (edge list, Kuhn split)", mesh, input, field,
              boost::make_iterator_property_map(field.begin(), boost::typed_identity_property_map<std::size_t>()),
              o, build, build_peak);
 }

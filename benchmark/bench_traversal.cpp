@@ -42,6 +42,7 @@
 //                        [--no-header]
 
 #include "edge_list_mesh.h"
+#include "command_line.h"
 #include "measurement.h"
 #include "random_fields.h"
 #include "structured_cube_mesh.h"
@@ -108,88 +109,45 @@ struct Options
   bool header = true;
 };
 
-std::vector<std::string> split(const std::string& value)
-{
-  std::vector<std::string> list;
-  std::stringstream stream(value);
-  std::string item;
-  while(std::getline(stream, item, ','))
-    if(!item.empty())
-      list.push_back(item);
-  return list;
-}
-
-[[noreturn]] void usage(const char* program, const std::string& problem)
-{
-  std::fprintf(stderr,
-               "%s: %s\n"
-               "usage: %s [--mesh cube:N,delaunay:P,mesh3:FILE.off:SIZE] [--fields ex1rot,ellipsoids,shell]\n"
-               "          [--laws seed,physical] [--threads 1,1p,2] [--gamma 1.5] [--runs 3] [--seed S]\n"
-               "          [--cache DIR] [--no-header]\n",
-               program, problem.c_str(), program);
-  std::exit(2);
-}
-
 Options parse(int argc, char** argv)
 {
   Options o;
-  bool meshes_given = false;
-  for(int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if(a == "--no-header") {
-      o.header = false;
-      continue;
-    }
-    if(i + 1 >= argc)
-      usage(argv[0], "option " + a + " needs a value");
-    const std::string value = argv[++i];
-    if(a == "--mesh") {
-      if(!meshes_given)
-        o.meshes.clear();
-      meshes_given = true;
-      for(const std::string& m : split(value))
-        o.meshes.push_back(m);
-    } else if(a == "--fields")
-      o.fields = split(value);
-    else if(a == "--laws")
-      o.laws = split(value);
-    else if(a == "--threads") {
-      o.threads.clear();
-      for(const std::string& t : split(value)) {
-        Threads threads;
-        threads.count = std::atoi(t.c_str());
-        threads.parallel = threads.count > 1 || t == "1p";
-        if(threads.label() != t)
-          usage(argv[0], "bad --threads value " + t + " (1, 1p, 2, ...)");
-        o.threads.push_back(threads);
-      }
-    } else if(a == "--gamma")
-      o.gamma0 = std::atof(value.c_str());
-    else if(a == "--runs")
-      o.runs = std::atoi(value.c_str());
-    else if(a == "--seed")
-      o.seed = unsigned(std::atol(value.c_str()));
-    else if(a == "--cache")
-      o.cache = value;
-    else
-      usage(argv[0], "unknown option " + a);
-  }
-  if(!(o.gamma0 > 1))
-    usage(argv[0], "--gamma must be greater than 1");
-  if(o.runs < 1)
-    usage(argv[0], "--runs must be at least 1");
+  Command_line line(argc, argv,
+                    "[--mesh cube:N,delaunay:P,mesh3:FILE.off:SIZE] [--fields ex1rot,ellipsoids,shell]\n"
+                    "          [--laws seed,physical] [--threads 1,1p,2] [--gamma 1.5] [--runs 3] [--seed S]\n"
+                    "          [--cache DIR] [--no-header]");
+  line.option("--mesh", o.meshes)
+    .option("--fields", o.fields)
+    .option("--laws", o.laws)
+    .custom("--threads",
+            [&o](const std::string& value) {
+              o.threads.clear();
+              for(const std::string& t : split_list(value)) {
+                Threads threads;
+                threads.parallel = t == "1p";
+                if(!threads.parallel && !read_integer(t, threads.count))
+                  return false;
+                threads.parallel = threads.parallel || threads.count > 1;
+                o.threads.push_back(threads);
+              }
+              return !o.threads.empty();
+            })
+    .option("--gamma", o.gamma0)
+    .option("--runs", o.runs)
+    .option("--seed", o.seed)
+    .option("--cache", o.cache)
+    .flag("--no-header", o.header, false)
+    .parse()
+    .require(o.gamma0 > 1, "--gamma must be greater than 1")
+    .require(o.runs >= 1, "--runs must be at least 1");
   for(const std::string& f : o.fields)
-    if(f != "ex1rot" && f != "ellipsoids" && f != "shell")
-      usage(argv[0], "unknown field " + f);
+    line.require(f == "ex1rot" || f == "ellipsoids" || f == "shell", "unknown field " + f);
   for(const std::string& l : o.laws)
-    if(l != "seed" && l != "physical")
-      usage(argv[0], "unknown law " + l);
+    line.require(l == "seed" || l == "physical", "unknown law " + l);
   for(const Threads& t : o.threads) {
-    if(t.count < 1)
-      usage(argv[0], "--threads must be at least 1");
+    line.require(t.count >= 1, "--threads must be at least 1");
 #ifndef CGAL_LINKED_WITH_TBB
-    if(t.parallel)
-      usage(argv[0], "built without TBB: --threads 1 only");
+    line.require(!t.parallel, "built without TBB: --threads 1 only");
 #endif
   }
   return o;
@@ -198,17 +156,6 @@ Options parse(int argc, char** argv)
 // ---------------------------------------------------------------------------
 // Meshes.
 
-Edge_list_mesh cube_mesh(int n)
-{
-  const Cube_mesh cube(n);
-  Edge_list_mesh m;
-  m.points.reserve(cube.points.size());
-  for(const auto& p : cube.points)
-    m.points.emplace_back(p.x(), p.y(), p.z());
-  MG::Gradation_graph_traits<Cube_mesh>::for_each_edge(
-    cube, [&](std::size_t a, std::size_t b) { m.edges.emplace_back(std::uint32_t(a), std::uint32_t(b)); });
-  return m;
-}
 
 Edge_list_mesh delaunay_mesh(std::size_t number_of_points, unsigned seed)
 {
@@ -257,7 +204,7 @@ bool make_mesh(const std::string& name, const Options& o, Edge_list_mesh& mesh)
   const std::string family = name.substr(0, colon);
   const std::string rest = colon == std::string::npos ? std::string() : name.substr(colon + 1);
   if(family == "cube" && std::atoi(rest.c_str()) > 0) {
-    mesh = cube_mesh(std::atoi(rest.c_str()));
+    mesh = edge_list_of_numbered(Cube_mesh(std::atoi(rest.c_str())));
     return true;
   }
   std::string file_name = name;

@@ -71,6 +71,22 @@ struct Gradation_graph_traits<Edge_list_mesh>
 } // namespace Mesh_gradation
 } // namespace CGAL
 
+/// The vertices and edges of a mesh whose vertices are the numbers 0 to n-1 (the
+/// structured cube of structured_cube_mesh.h), through its Gradation_graph_traits.
+template <class Mesh>
+Edge_list_mesh edge_list_of_numbered(const Mesh& mesh)
+{
+  typedef CGAL::Mesh_gradation::Gradation_graph_traits<Mesh> Traits;
+  Edge_list_mesh m;
+  const auto points = Traits::vertex_point_map(mesh);
+  for(std::size_t v : Traits::vertices(mesh)) {
+    const auto& p = get(points, v);
+    m.points.emplace_back(p.x(), p.y(), p.z());
+  }
+  Traits::for_each_edge(mesh, [&](std::size_t a, std::size_t b) { m.edges.emplace_back(std::uint32_t(a), std::uint32_t(b)); });
+  return m;
+}
+
 /// The finite vertices and edges of a 3D triangulation, in its vertex order.
 template <class Triangulation>
 Edge_list_mesh edge_list_of(const Triangulation& tr)

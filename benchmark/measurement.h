@@ -86,17 +86,6 @@ struct Memory_phase
   double extra() const { return peak() - start_rss; }
 };
 
-/// A comma-separated list of numbers, for command-line options ("32,64,100").
-inline std::vector<double> parse_list(const std::string& value)
-{
-  std::vector<double> list;
-  std::stringstream stream(value);
-  std::string item;
-  while(std::getline(stream, item, ','))
-    list.push_back(std::atof(item.c_str()));
-  return list;
-}
-
 } // namespace measurement
 
 #endif // MESH_GRADATION_BENCHMARK_MEASUREMENT_H
