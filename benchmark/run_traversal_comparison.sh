@@ -9,7 +9,7 @@
 # visits per edge, ns per visit, extra memory and result checksums.
 #
 # Usage: benchmark/run_traversal_comparison.sh OLD NEW [options]
-#   OLD, NEW        a build folder (its benchmark/bench_traversal) or the program itself
+#   OLD, NEW        a build folder (its benchmark/Mesh_gradation/bench_traversal) or the program itself
 #   --processes P   processes per version and case (default 3)
 #   --runs R        calls per process (default 1): each process prints the median of its R
 #   --cases FILE    one case a line, as bench_traversal options (one mesh a line is best);
@@ -33,7 +33,9 @@ usage() {
 program() {
   if [ -f "$1" ] && [ -x "$1" ]; then
     echo "$1"
-  elif [ -x "$1/benchmark/bench_traversal" ]; then
+  elif [ -x "$1/benchmark/Mesh_gradation/bench_traversal" ]; then
+    echo "$1/benchmark/Mesh_gradation/bench_traversal"
+  elif [ -x "$1/benchmark/bench_traversal" ]; then  # a build of an older checkout
     echo "$1/benchmark/bench_traversal"
   else
     echo "run_traversal_comparison.sh: no bench_traversal in $1 (build the target bench_traversal)" >&2
