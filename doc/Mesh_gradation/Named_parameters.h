@@ -44,7 +44,7 @@ The type of the empty chain, `default_values()`: the default of the functions'
 /// @{
 
 /*!
-Starts a chain with the ratio \f$ \gamma_0 \f$ (\ref MG_gradation_ratio "gradation_ratio").
+Starts a chain with the ratio \f$ \gamma_0 \f$ (documented with `grade_size_field()` and `grade_metric_field()`).
 Like every function of this group, it returns a `CGAL::Mesh_gradation::Named_function_parameters`
 (a `CGAL::Named_function_parameters`) on which the package's parameters and all of CGAL's
 can follow with dots, and it has a two-argument form, `gradation_ratio(np, value)`, that appends
@@ -55,53 +55,53 @@ the parameter to any chain `np`, including one of CGAL's own class:
 template <typename K>
 unspecified_type gradation_ratio(const K& value);
 
-/// A ratio per vertex that replaces \f$ \gamma_0 \f$ (\ref MG_vertex_gradation_ratio_map "vertex_gradation_ratio_map").
+/// A ratio per vertex that replaces \f$ \gamma_0 \f$ (documented with `grade_size_field()` and `grade_metric_field()`).
 /// \tparam K a model of `ReadablePropertyMap` from the vertex descriptor to a number.
 template <typename K>
 unspecified_type vertex_gradation_ratio_map(const K& map);
 
-/// The vertices whose value must not change (\ref MG_vertex_is_frozen_map "vertex_is_frozen_map").
+/// The vertices whose value must not change (documented with `grade_size_field()` and `grade_metric_field()`).
 /// \tparam K a model of `ReadablePropertyMap` from the vertex descriptor to `bool`.
 template <typename K>
 unspecified_type vertex_is_frozen_map(const K& map);
 
-/// The tensor algebra of `grade_metric_field()` (\ref MG_metric_kernel "metric_kernel").
+/// The tensor algebra (documented with `grade_metric_field()`).
 /// \tparam K a model of `MetricKernel`.
 template <typename K>
 unspecified_type metric_kernel(const K& kernel);
 
-/// The per-edge law of `grade_metric_field()` (\ref MG_gradation_law "gradation_law").
+/// The per-edge law (documented with `grade_metric_field()`).
 /// \tparam K a model of `EdgeGradationLaw`.
 template <typename K>
 unspecified_type gradation_law(const K& law);
 
-/// The relative tolerance of the shape classes (\ref MG_isotropy_tolerance "isotropy_tolerance").
+/// The relative tolerance of the shape classes (documented with `grade_metric_field()`).
 /// \tparam K `double`.
 template <typename K>
 unspecified_type isotropy_tolerance(const K& tau);
 
-/// The never-coarser mode of `grade_metric_field()` (\ref MG_never_coarser "never_coarser").
+/// The never-coarser mode (documented with `grade_metric_field()`).
 /// \tparam K `bool`.
 template <typename K>
 unspecified_type never_coarser(const K& on);
 
-/// The cap on edge visits of `grade_metric_field()` (\ref MG_maximum_edge_visits "maximum_edge_visits").
+/// The cap on edge visits (documented with `grade_metric_field()`).
 /// \tparam K an integer type.
 template <typename K>
 unspecified_type maximum_edge_visits(const K& cap);
 
-/// Local regrading: the vertices whose values changed (\ref MG_changed_vertices "changed_vertices").
+/// Local regrading: the vertices whose values changed (documented with `grade_size_field()` and `grade_metric_field()`).
 /// \tparam K a range of vertex descriptors.
 template <typename K>
 unspecified_type changed_vertices(const K& range);
 
 /// Required sizes that propagate both ways, `grade_size_field()` only
-/// (\ref MG_frozen_vertex_gradation_ratio "frozen_vertex_gradation_ratio").
+/// (documented with `grade_size_field()`).
 /// \tparam K a number type.
 template <typename K>
 unspecified_type frozen_vertex_gradation_ratio(const K& gamma_f);
 
-/// Whether the per-vertex values are checked (\ref MG_validate_input "validate_input").
+/// Whether the per-vertex values are checked (documented with `grade_size_field()` and `grade_metric_field()`).
 /// \tparam K `bool`.
 template <typename K>
 unspecified_type validate_input(const K& on);
