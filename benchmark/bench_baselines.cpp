@@ -3,7 +3,7 @@
 //
 // The package against the two baselines of baselines.h (issue 6), measured in
 // the same run, on the structured tetrahedral cube of
-// examples/structured_cube_mesh.h:
+// examples/Mesh_gradation/structured_cube_mesh.h:
 //  - tensors: the seed's example-1 field diag(1/hx^2, 1/hy^2, 1/hz^2), graded
 //    with the default Seed_gradation_law (default settings);
 //  - scalars: the isotropic min-size field min(hx, hy, hz).

@@ -18,7 +18,7 @@
 // and compares the results of (a) and (b).
 //
 // Cases:
-//  - cube: the structured tetrahedral cube of examples/structured_cube_mesh.h
+//  - cube: the structured tetrahedral cube of examples/Mesh_gradation/structured_cube_mesh.h
 //    with the seed's example-1 tensors (seed law), and the scalar example-1
 //    field min(hx, hy, hz) with grade_size_field();
 //  - delaunay: a Delaunay_triangulation_3 of uniform random points with

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Benchmark of grade_metric_field() with the default (seed) law, on
-//  - the structured tetrahedral cube of examples/structured_cube_mesh.h with
+//  - the structured tetrahedral cube of examples/Mesh_gradation/structured_cube_mesh.h with
 //    the seed's example-1 tensor field diag(1/hx^2, 1/hy^2, 1/hz^2), and
 //  - a Delaunay_triangulation_3 of uniform random points with randomly
 //    rotated ellipsoids: h = 0.01 + 0.1 u, sizes (h, h(1 + 4u'), h(1 + 20u''))
@@ -11,7 +11,7 @@
 // (median and min–max of --runs), reports edge visits per edge, modified
 // vertices, convergence and peak memory, and for context times the scalar
 // grade_size_field() on the isotropic min-size field of the same mesh
-// (ratio tensor / scalar). See README.md for the commands and the results.
+// (ratio tensor / scalar). See benchmark/README.md for the commands and the results.
 //
 // Usage: bench_metric_field [--mesh cube|delaunay|both] [--n 32,64,100]
 //                           [--points 100000,1000000] [--gammas 1.5,2,3]

@@ -3,7 +3,7 @@
 //
 // The parallel traversal (CGAL::Parallel_tag) against the serial one, measured
 // in the same run, on meshes of about a million vertices:
-//  - the structured cube of examples/structured_cube_mesh.h, n = 32..128,
+//  - the structured cube of examples/Mesh_gradation/structured_cube_mesh.h, n = 32..128,
 //  - a Delaunay_triangulation_3 of uniform random points,
 //  - a Mesh_3 mesh of a polyhedral domain (--mesh3 file.off),
 // and three fields: the isotropic min-size field (grade_size_field), the

@@ -10,7 +10,7 @@
 // For each gamma0 it measures the snapshot (CSR) construction, the full call,
 // the Dijkstra alone on a prebuilt snapshot, and the paper's first-in
 // first-out edge list on the same snapshot (the baseline), and checks that the
-// two agree. See README.md for the commands and the results.
+// two agree. See benchmark/README.md for the commands and the results.
 //
 // Usage: bench_size_field [--mesh cube|delaunay|both] [--n N] [--points P]
 //                         [--runs R] [--baseline-runs B] [--gammas 1.5,2,3]

@@ -6,7 +6,7 @@
 // fields, for the seed law and the physical-space law, sequential or parallel.
 //
 // Meshes (--mesh, a comma-separated list):
-//  - cube:N        the structured cube of examples/structured_cube_mesh.h, (N+1)^3 vertices,
+//  - cube:N        the structured cube of examples/Mesh_gradation/structured_cube_mesh.h, (N+1)^3 vertices,
 //  - delaunay:P    a Delaunay_triangulation_3 of P uniform random points in the unit cube,
 //  - mesh3:F:S     a Mesh_3 mesh (sequential, so the same mesh each time) of the polyhedral
 //                  domain in the .off file F, cell size S times its bounding box's diagonal.

@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
 # Draws the figure gmsh_background_field of the manual: the meshes gmsh makes with
-# the raw and with the graded size field of examples/gmsh_background_field.cpp, side
+# the raw and with the graded size field of examples/Mesh_gradation/gmsh_background_field.cpp, side
 # by side, in a window over the layer, as an SVG file. Input: the files that the test
-# gmsh_pipeline writes in <build>/test/gmsh_pipeline/.
+# gmsh_pipeline writes in <build>/test/Mesh_gradation/gmsh_pipeline/.
 #
-#   python3 doc/draw_gmsh_meshes.py <build>/test/gmsh_pipeline out.svg
+#   python3 doc/draw_gmsh_meshes.py <build>/test/Mesh_gradation/gmsh_pipeline out.svg
 #
 # The PNG of the manual is a screenshot of that SVG (doc/build_manual.sh's Chromium).
 import math

@@ -1,5 +1,5 @@
-# The gmsh pipeline of examples/gmsh_background_field.cpp, run by CTest (test gmsh_pipeline):
-#   1. gmsh meshes examples/gmsh_layer.geo (the background mesh);
+# The gmsh pipeline of examples/Mesh_gradation/gmsh_background_field.cpp, run by CTest (test gmsh_pipeline):
+#   1. gmsh meshes examples/Mesh_gradation/gmsh_layer.geo (the background mesh);
 #   2. gmsh_background_field grades the layer's size field on it and writes it as MSH 4.1
 #      views, raw and graded;
 #   3. gmsh remeshes the geometry with each view as its background mesh;

@@ -674,7 +674,7 @@ bool draw_histogram(const std::string& path, const std::string& title, const std
            12, "start", "normal", "#404040");
   svg.text(left, height - 16,
            "&#947;: the seed's eq. 1 and 2 (user manual, the measure along a direction), "
-           "computed by this example (examples/draw_metric_ellipses.cpp).",
+           "computed by examples/Mesh_gradation_figures/draw_metric_ellipses.cpp.",
            12, "start", "normal", "#404040");
   return svg.save(path);
 }

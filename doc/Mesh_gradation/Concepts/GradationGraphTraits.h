@@ -14,7 +14,7 @@ template: `Surface_mesh`, `Polyhedron_3`, the `Triangulation_2` family,
 CGAL's 3D triangulations and for `Mesh_complex_3_in_triangulation_3` (header
 `<CGAL/Mesh_gradation/Triangulation_3_graph_traits.h>`), and for
 `CGAL::Mesh_gradation::IO::Medit_mesh`. For a mesh type of
-your own, write one specialization, as in `examples/user_mesh_type.cpp`:
+your own, write one specialization, as in `examples/Mesh_gradation/user_mesh_type.cpp`:
 
 \code
 namespace CGAL { namespace Mesh_gradation {
