@@ -34,6 +34,7 @@
 #include "edge_list_mesh.h"
 #include "command_line.h"
 #include "measurement.h"
+#include "mesh_3_of_polyhedron.h"
 #include "random_fields.h"
 
 #include <CGAL/Mesh_gradation.h>
@@ -41,12 +42,6 @@
 #include <CGAL/Bbox_3.h>
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Mesh_complex_3_in_triangulation_3.h>
-#include <CGAL/Mesh_criteria_3.h>
-#include <CGAL/Mesh_triangulation_3.h>
-#include <CGAL/Polyhedral_mesh_domain_3.h>
-#include <CGAL/Polyhedron_3.h>
-#include <CGAL/make_mesh_3.h>
 
 #include <boost/property_map/property_map.hpp>
 #include <boost/range/irange.hpp>
@@ -314,43 +309,26 @@ bool bench_delaunay(std::size_t number_of_points, const Options& o)
 
 bool bench_mesh_3(const Options& o)
 {
-  typedef CGAL::Polyhedron_3<K> Polyhedron;
-  typedef CGAL::Polyhedral_mesh_domain_3<Polyhedron, K> Domain;
-  typedef CGAL::Mesh_triangulation_3<Domain, CGAL::Default, CGAL::Parallel_tag>::type Tr;
-  typedef CGAL::Mesh_complex_3_in_triangulation_3<Tr> C3t3;
-  typedef CGAL::Mesh_criteria_3<Tr> Criteria;
-  Polyhedron polyhedron;
-  std::ifstream in(o.mesh3);
-  if(!(in >> polyhedron) || polyhedron.empty()) {
-    std::fprintf(stderr, "cannot read %s\n", o.mesh3.c_str());
-    return false;
-  }
-  const Domain domain(polyhedron);
-  const auto box = domain.bbox();
-  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                                    CGAL::square(box.zmax() - box.zmin()));
-  const double size = o.mesh3_size * diagonal;
-  namespace P = CGAL::parameters;
-  const Criteria criteria(P::facet_angle = 25, P::facet_size = size, P::facet_distance = size / 10,
-                          P::cell_radius_edge_ratio = 3, P::cell_size = size);
+  bool ok = true;
   const auto start = Clock::now();
-  const C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, P::no_perturb(), P::no_exude());
-  const Edge_list_mesh mesh = edge_list_of(c3t3.triangulation());
-  std::printf("### Mesh_3 of %s, cell size %g x diagonal: %zu vertices, %zu edges, %zu blocks (meshed in %.1f s)\n\n",
-              o.mesh3.c_str(), o.mesh3_size, mesh.points.size(), mesh.edges.size(),
-              MG::internal::Vertex_blocks::count_for(mesh.points.size()), seconds_since(start));
-  // Example 1 is scaled from the domain's box, not the points': the
-  // triangulation of a parallel Mesh_3 run may keep some of the far points it
-  // inserts, which stretched the points' box and moved or emptied the slabs.
-  const CGAL::Bbox_3 points_box = CGAL::bbox_3(mesh.points.begin(), mesh.points.end());
-  const std::size_t outside = std::size_t(std::count_if(mesh.points.begin(), mesh.points.end(), [&](const auto& p) {
-    return !CGAL::do_overlap(box, p.bbox());
-  }));
-  std::printf("vertices outside the domain's box: %zu; their box: [%g, %g] x [%g, %g] x [%g, %g]\n\n", outside,
-              points_box.xmin(), points_box.xmax(), points_box.ymin(), points_box.ymax(), points_box.zmin(),
-              points_box.zmax());
-  print_snapshot_times(c3t3, "the snapshot of the complex itself (the calls below take the edge list)", o);
-  return bench_mesh(mesh, mesh.points, box, o);
+  return mesh_3_of_polyhedron<CGAL::Parallel_tag>(o.mesh3, o.mesh3_size, [&](const auto& c3t3, const CGAL::Bbox_3& box) {
+    const Edge_list_mesh mesh = edge_list_of(c3t3.triangulation());
+    std::printf("### Mesh_3 of %s, cell size %g x diagonal: %zu vertices, %zu edges, %zu blocks (meshed in %.1f s)\n\n",
+                o.mesh3.c_str(), o.mesh3_size, mesh.points.size(), mesh.edges.size(),
+                MG::internal::Vertex_blocks::count_for(mesh.points.size()), seconds_since(start));
+    // Example 1 is scaled from the domain's box, not the points': the
+    // triangulation of a parallel Mesh_3 run may keep some of the far points it
+    // inserts, which stretched the points' box and moved or emptied the slabs.
+    const CGAL::Bbox_3 points_box = CGAL::bbox_3(mesh.points.begin(), mesh.points.end());
+    const std::size_t outside = std::size_t(std::count_if(mesh.points.begin(), mesh.points.end(), [&](const auto& p) {
+      return !CGAL::do_overlap(box, p.bbox());
+    }));
+    std::printf("vertices outside the domain's box: %zu; their box: [%g, %g] x [%g, %g] x [%g, %g]\n\n", outside,
+                points_box.xmin(), points_box.xmax(), points_box.ymin(), points_box.ymax(), points_box.zmin(),
+                points_box.zmax());
+    print_snapshot_times(c3t3, "the snapshot of the complex itself (the calls below take the edge list)", o);
+    ok = bench_mesh(mesh, mesh.points, box, o);
+  }) && ok;
 }
 
 int main(int argc, char** argv)

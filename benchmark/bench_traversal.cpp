@@ -44,6 +44,7 @@
 #include "edge_list_mesh.h"
 #include "command_line.h"
 #include "measurement.h"
+#include "mesh_3_of_polyhedron.h"
 #include "random_fields.h"
 #include "structured_cube_mesh.h"
 
@@ -52,12 +53,6 @@
 #include <CGAL/Bbox_3.h>
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Mesh_complex_3_in_triangulation_3.h>
-#include <CGAL/Mesh_criteria_3.h>
-#include <CGAL/Mesh_triangulation_3.h>
-#include <CGAL/Polyhedral_mesh_domain_3.h>
-#include <CGAL/Polyhedron_3.h>
-#include <CGAL/make_mesh_3.h>
 
 #include <boost/property_map/property_map.hpp>
 
@@ -173,28 +168,8 @@ Edge_list_mesh delaunay_mesh(std::size_t number_of_points, unsigned seed)
 
 bool mesh_3_mesh(const std::string& file, double relative_size, Edge_list_mesh& mesh)
 {
-  typedef CGAL::Polyhedron_3<K> Polyhedron;
-  typedef CGAL::Polyhedral_mesh_domain_3<Polyhedron, K> Domain;
-  typedef CGAL::Mesh_triangulation_3<Domain, CGAL::Default, CGAL::Sequential_tag>::type Tr;
-  typedef CGAL::Mesh_complex_3_in_triangulation_3<Tr> C3t3;
-  typedef CGAL::Mesh_criteria_3<Tr> Criteria;
-  Polyhedron polyhedron;
-  std::ifstream in(file);
-  if(!(in >> polyhedron) || polyhedron.empty()) {
-    std::fprintf(stderr, "bench_traversal: cannot read the polyhedron %s\n", file.c_str());
-    return false;
-  }
-  const Domain domain(polyhedron);
-  const auto box = domain.bbox();
-  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                                    CGAL::square(box.zmax() - box.zmin()));
-  const double size = relative_size * diagonal;
-  namespace P = CGAL::parameters;
-  const Criteria criteria(P::facet_angle = 25, P::facet_size = size, P::facet_distance = size / 10,
-                          P::cell_radius_edge_ratio = 3, P::cell_size = size);
-  const C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, P::no_perturb(), P::no_exude());
-  mesh = edge_list_of(c3t3.triangulation());
-  return true;
+  return mesh_3_of_polyhedron<CGAL::Sequential_tag>(
+    file, relative_size, [&mesh](const auto& c3t3, const CGAL::Bbox_3&) { mesh = edge_list_of(c3t3.triangulation()); });
 }
 
 /// The mesh named `name`, from the cache if it is there; false (with a message) if it cannot be made.
