@@ -45,12 +45,12 @@ target_compile_options(mesh_gradation_project_flags INTERFACE -Wall -Wextra
 
 set(MESH_GRADATION_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 # The Medit files of the tests, which the tool's tests read too.
-set(MESH_GRADATION_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+set(MESH_GRADATION_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/test/Mesh_gradation/data")
 # The examples' headers that tests and benchmarks include (the structured cube, the pipes domain).
 set(MESH_GRADATION_EXAMPLES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/examples/Mesh_gradation")
 
 if(BUILD_TESTING)
-  add_subdirectory(test)
+  add_subdirectory(test/Mesh_gradation)
 endif()
 # CGAL's layout: the examples the manual cites, then the command-line tool and the
 # drawer of the manual's pictures, each in a folder of its own.

@@ -3,7 +3,8 @@ function(mesh_gradation_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags ${ARGN})
   target_compile_definitions(${name} PRIVATE MESH_GRADATION_DATA_DIR="${MESH_GRADATION_DATA_DIR}")
-  target_include_directories(${name} PRIVATE ${MESH_GRADATION_EXAMPLES_DIR})
+  # ${PROJECT_SOURCE_DIR}/test: the fuzz targets' invariant checks ("fuzz/invariant_checks.h").
+  target_include_directories(${name} PRIVATE ${MESH_GRADATION_EXAMPLES_DIR} ${PROJECT_SOURCE_DIR}/test)
   add_test(NAME ${name} COMMAND ${name})
   set_property(GLOBAL APPEND PROPERTY MESH_GRADATION_TEST_TARGETS ${name})
 endfunction()
@@ -32,7 +33,7 @@ if(TARGET CGAL::TBB_support)
   mesh_gradation_test(test_parallel CGAL::TBB_support)
 endif()
 
-# Medit and VTU files, and the command-line tool run on test/data (when the examples are built).
+# Medit and VTU files, and the command-line tool run on data/ (when the examples are built).
 mesh_gradation_test(test_io)
 target_include_directories(test_io PRIVATE ${PROJECT_SOURCE_DIR}/examples/Mesh_gradation_tool) # medit_measures.h
 target_compile_definitions(test_io PRIVATE MESH_GRADATION_TEST_DATA_DIR="${MESH_GRADATION_TEST_DATA_DIR}"
