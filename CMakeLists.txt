@@ -60,7 +60,7 @@ if(MESH_GRADATION_BUILD_EXAMPLES)
   add_subdirectory(examples/Mesh_gradation_figures)
 endif()
 if(MESH_GRADATION_BUILD_BENCHMARKS)
-  add_subdirectory(benchmark)
+  add_subdirectory(benchmark/Mesh_gradation)
 endif()
 
 # `cmake --build <dir> --target mesh_gradation_tests` builds what `ctest -LE example` runs: the

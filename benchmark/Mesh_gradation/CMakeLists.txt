@@ -1,5 +1,5 @@
 # Benchmarks: built with the project's own flags (-Wall -Wextra, -Werror with
-# MESH_GRADATION_WARNINGS_AS_ERRORS). Not run by ctest; see README.md.
+# MESH_GRADATION_WARNINGS_AS_ERRORS). Not run by ctest; see benchmark/README.md.
 # compare_versions/ is built by its own script: it compiles two versions of the
 # headers, this checkout's and an older one's, into one program.
 add_executable(bench_size_field bench_size_field.cpp)
