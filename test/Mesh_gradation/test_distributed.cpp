@@ -32,12 +32,13 @@
 #include <boost/serialization/vector.hpp>
 #include <boost/property_map/function_property_map.hpp>
 
-#include <Mesh_gradation/medit_partition.h>
+#include "medit_partition.h"
 
 #include "graph_helpers.h"
 #include "tensor_helpers.h"
 #include "test_harness.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -483,11 +484,18 @@ void check_tensors(const Setup& s, const Law& law, const std::string& law_name)
     ok = ok && grade_whole(s, fixed, grade).modified_vertices == 0 && coarsest > -1e-12;
     std::vector<Metric<D> > sequential = input;
     grade_whole(s, sequential, grade);
+    std::vector<double> difference;
     for(std::size_t i = 0; i < n; ++i)
-      farthest = std::max(farthest, (gathered[i] - sequential[i]).norm() / sequential[i].norm());
+      difference.push_back((gathered[i] - sequential[i]).norm() / sequential[i].norm());
+    std::sort(difference.begin(), difference.end());
+    farthest = difference.back();
     std::cout << "  " << s.name << ", " << law_name << ": " << r.exchange_rounds << " rounds, "
-              << double(r.edge_visits) / double(r.number_of_edges) << " visits per edge; largest relative"
-              << " difference from the sequential result " << farthest << "\n";
+              << double(r.edge_visits) / double(r.number_of_edges) << " visits per edge; relative difference"
+              << " from the sequential result: median " << difference[n / 2] << ", 90 % " << difference[9 * n / 10]
+              << ", largest " << farthest << ", equal at "
+              << 100. * double(std::lower_bound(difference.begin(), difference.end(), 1e-300) - difference.begin()) /
+                   double(n)
+              << " % of the vertices\n";
   }
   CHECK(boost::mpi::all_reduce(world(), ok, std::logical_and<bool>()));
   if(world().size() == 1)

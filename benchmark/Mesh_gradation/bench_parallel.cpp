@@ -3,7 +3,7 @@
 //
 // The parallel traversal (CGAL::Parallel_tag) against the serial one, measured
 // in the same run, on meshes of about a million vertices:
-//  - the structured cube of examples/structured_cube_mesh.h, n = 32..128,
+//  - the structured cube of examples/Mesh_gradation/structured_cube_mesh.h, n = 32..128,
 //  - a Delaunay_triangulation_3 of uniform random points,
 //  - a Mesh_3 mesh of a polyhedral domain (--mesh3 file.off),
 // and three fields: the isotropic min-size field (grade_size_field), the
@@ -32,7 +32,9 @@
 #include "structured_cube_mesh.h"
 
 #include "edge_list_mesh.h"
+#include "command_line.h"
 #include "measurement.h"
+#include "mesh_3_of_polyhedron.h"
 #include "random_fields.h"
 
 #include <CGAL/Mesh_gradation.h>
@@ -40,12 +42,6 @@
 #include <CGAL/Bbox_3.h>
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Mesh_complex_3_in_triangulation_3.h>
-#include <CGAL/Mesh_criteria_3.h>
-#include <CGAL/Mesh_triangulation_3.h>
-#include <CGAL/Polyhedral_mesh_domain_3.h>
-#include <CGAL/Polyhedron_3.h>
-#include <CGAL/make_mesh_3.h>
 
 #include <boost/property_map/property_map.hpp>
 #include <boost/range/irange.hpp>
@@ -86,56 +82,33 @@ struct Options
   bool warm_heap = false;
 };
 
-[[noreturn]] void usage(const char* program)
-{
-  std::fprintf(stderr,
-               "usage: %s [--n 32,64,100,128] [--points 1000000] [--mesh3 file.off] [--mesh3-size s]\n"
-               "          [--fields size,example1,ellipsoids] [--gamma 1.5] [--runs 5] [--seed S]\n"
-               "          [--heap cold|warm]\n"
-               "  --n 0 / --points 0: no cube / no Delaunay; --mesh3-size: Mesh_3's cell size,\n"
-               "  relative to the domain's bounding-box diagonal\n",
-               program);
-  std::exit(2);
-}
-
 Options parse(int argc, char** argv)
 {
   Options o;
-  for(int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if(i + 1 >= argc)
-      usage(argv[0]);
-    const std::string value = argv[++i];
-    if(a == "--n")
-      o.n = parse_list(value);
-    else if(a == "--points")
-      o.points = parse_list(value);
-    else if(a == "--mesh3")
-      o.mesh3 = value;
-    else if(a == "--mesh3-size")
-      o.mesh3_size = std::atof(value.c_str());
-    else if(a == "--fields") {
-      o.fields.clear();
-      std::stringstream s(value);
-      std::string f;
-      while(std::getline(s, f, ','))
-        o.fields.push_back(f);
-    } else if(a == "--gamma")
-      o.gamma0 = std::atof(value.c_str());
-    else if(a == "--runs")
-      o.runs = std::atoi(value.c_str());
-    else if(a == "--seed")
-      o.seed = unsigned(std::atol(value.c_str()));
-    else if(a == "--heap" && (value == "cold" || value == "warm"))
-      o.warm_heap = value == "warm";
-    else
-      usage(argv[0]);
-  }
-  if(!(o.gamma0 > 1) || o.runs < 1 || !(o.mesh3_size > 0))
-    usage(argv[0]);
-  for(const std::string& f : o.fields)
-    if(f != "size" && f != "example1" && f != "ellipsoids")
-      usage(argv[0]);
+  std::string heap = "cold";
+  Command_line(argc, argv,
+               "[--n 32,64,100,128] [--points 1000000] [--mesh3 file.off] [--mesh3-size s]\n"
+               "          [--fields size,example1,ellipsoids] [--gamma 1.5] [--runs 5] [--seed S]\n"
+               "          [--heap cold|warm]\n"
+               "  --n 0 / --points 0: no cube / no Delaunay; --mesh3-size: Mesh_3's cell size,\n"
+               "  relative to the domain's bounding-box diagonal")
+    .option("--n", o.n)
+    .option("--points", o.points)
+    .option("--mesh3", o.mesh3)
+    .option("--mesh3-size", o.mesh3_size)
+    .option("--fields", o.fields)
+    .option("--gamma", o.gamma0)
+    .option("--runs", o.runs)
+    .option("--seed", o.seed)
+    .choice("--heap", heap, {"cold", "warm"})
+    .parse()
+    .require(o.gamma0 > 1, "--gamma must be greater than 1")
+    .require(o.runs >= 1, "--runs must be at least 1")
+    .require(o.mesh3_size > 0, "--mesh3-size must be positive")
+    .require(std::all_of(o.fields.begin(), o.fields.end(),
+                         [](const std::string& f) { return f == "size" || f == "example1" || f == "ellipsoids"; }),
+             "--fields takes size, example1 and ellipsoids");
+  o.warm_heap = heap == "warm";
   return o;
 }
 
@@ -336,43 +309,26 @@ bool bench_delaunay(std::size_t number_of_points, const Options& o)
 
 bool bench_mesh_3(const Options& o)
 {
-  typedef CGAL::Polyhedron_3<K> Polyhedron;
-  typedef CGAL::Polyhedral_mesh_domain_3<Polyhedron, K> Domain;
-  typedef CGAL::Mesh_triangulation_3<Domain, CGAL::Default, CGAL::Parallel_tag>::type Tr;
-  typedef CGAL::Mesh_complex_3_in_triangulation_3<Tr> C3t3;
-  typedef CGAL::Mesh_criteria_3<Tr> Criteria;
-  Polyhedron polyhedron;
-  std::ifstream in(o.mesh3);
-  if(!(in >> polyhedron) || polyhedron.empty()) {
-    std::fprintf(stderr, "cannot read %s\n", o.mesh3.c_str());
-    return false;
-  }
-  const Domain domain(polyhedron);
-  const auto box = domain.bbox();
-  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                                    CGAL::square(box.zmax() - box.zmin()));
-  const double size = o.mesh3_size * diagonal;
-  namespace P = CGAL::parameters;
-  const Criteria criteria(P::facet_angle = 25, P::facet_size = size, P::facet_distance = size / 10,
-                          P::cell_radius_edge_ratio = 3, P::cell_size = size);
+  bool ok = true;
   const auto start = Clock::now();
-  const C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, P::no_perturb(), P::no_exude());
-  const Edge_list_mesh mesh = edge_list_of(c3t3.triangulation());
-  std::printf("### Mesh_3 of %s, cell size %g x diagonal: %zu vertices, %zu edges, %zu blocks (meshed in %.1f s)\n\n",
-              o.mesh3.c_str(), o.mesh3_size, mesh.points.size(), mesh.edges.size(),
-              MG::internal::Vertex_blocks::count_for(mesh.points.size()), seconds_since(start));
-  // Example 1 is scaled from the domain's box, not the points': the
-  // triangulation of a parallel Mesh_3 run may keep some of the far points it
-  // inserts, which stretched the points' box and moved or emptied the slabs.
-  const CGAL::Bbox_3 points_box = CGAL::bbox_3(mesh.points.begin(), mesh.points.end());
-  const std::size_t outside = std::size_t(std::count_if(mesh.points.begin(), mesh.points.end(), [&](const auto& p) {
-    return !CGAL::do_overlap(box, p.bbox());
-  }));
-  std::printf("vertices outside the domain's box: %zu; their box: [%g, %g] x [%g, %g] x [%g, %g]\n\n", outside,
-              points_box.xmin(), points_box.xmax(), points_box.ymin(), points_box.ymax(), points_box.zmin(),
-              points_box.zmax());
-  print_snapshot_times(c3t3, "the snapshot of the complex itself (the calls below take the edge list)", o);
-  return bench_mesh(mesh, mesh.points, box, o);
+  return mesh_3_of_polyhedron<CGAL::Parallel_tag>(o.mesh3, o.mesh3_size, [&](const auto& c3t3, const CGAL::Bbox_3& box) {
+    const Edge_list_mesh mesh = edge_list_of(c3t3.triangulation());
+    std::printf("### Mesh_3 of %s, cell size %g x diagonal: %zu vertices, %zu edges, %zu blocks (meshed in %.1f s)\n\n",
+                o.mesh3.c_str(), o.mesh3_size, mesh.points.size(), mesh.edges.size(),
+                MG::internal::Vertex_blocks::count_for(mesh.points.size()), seconds_since(start));
+    // Example 1 is scaled from the domain's box, not the points': the
+    // triangulation of a parallel Mesh_3 run may keep some of the far points it
+    // inserts, which stretched the points' box and moved or emptied the slabs.
+    const CGAL::Bbox_3 points_box = CGAL::bbox_3(mesh.points.begin(), mesh.points.end());
+    const std::size_t outside = std::size_t(std::count_if(mesh.points.begin(), mesh.points.end(), [&](const auto& p) {
+      return !CGAL::do_overlap(box, p.bbox());
+    }));
+    std::printf("vertices outside the domain's box: %zu; their box: [%g, %g] x [%g, %g] x [%g, %g]\n\n", outside,
+                points_box.xmin(), points_box.xmax(), points_box.ymin(), points_box.ymax(), points_box.zmin(),
+                points_box.zmax());
+    print_snapshot_times(c3t3, "the snapshot of the complex itself (the calls below take the edge list)", o);
+    ok = bench_mesh(mesh, mesh.points, box, o);
+  }) && ok;
 }
 
 int main(int argc, char** argv)

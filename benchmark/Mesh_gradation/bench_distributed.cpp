@@ -19,10 +19,11 @@
 //
 // Usage: mpiexec -n P bench_distributed (--cube N | --edges FILE) --field sizes|feature|ellipsoids
 //                                       [--repeats R]
-// Prints, from process 0, one line per repeat and the median: the wall time
-// of the call (the slowest process), the rounds, the bytes per round, and
-// the extra copies (vertices held by several processes, counted once per
-// extra process).
+// Prints, from process 0, one line per repeat and the medians: the wall time
+// of the call (the slowest process) and the processor time of the busiest
+// process (the wall time it would take with a core per process, on a machine
+// shared with other work), the rounds, the bytes per round, and the extra
+// copies (vertices held by several processes, counted once per extra process).
 
 #include <CGAL/Mesh_gradation.h>
 #include <CGAL/Mesh_gradation/distributed.h>
@@ -34,9 +35,11 @@
 #include <boost/mpi.hpp>
 #include <boost/property_map/property_map.hpp>
 
+#include "command_line.h"
 #include "edge_list_mesh.h"
 
 #include <algorithm>
+#include <ctime>
 #include <cstdint>
 #include <cstdlib>
 #include <iostream>
@@ -144,13 +147,6 @@ Eigen::Matrix3d ellipsoid_of(std::uint64_t id)
   return 0.5 * (S + S.transpose());
 }
 
-int usage()
-{
-  std::cerr << "Usage: mpiexec -n P bench_distributed (--cube N | --edges FILE) --field sizes|feature|ellipsoids"
-               " [--repeats R]\n";
-  return 2;
-}
-
 } // namespace
 
 int main(int argc, char** argv)
@@ -159,22 +155,16 @@ int main(int argc, char** argv)
   boost::mpi::communicator world;
   int cube = 0, repeats = 3;
   std::string edges_file, field;
-  for(int i = 1; i + 1 < argc; i += 2) {
-    const std::string a = argv[i], v = argv[i + 1];
-    if(a == "--cube")
-      cube = std::atoi(v.c_str());
-    else if(a == "--edges")
-      edges_file = v;
-    else if(a == "--field")
-      field = v;
-    else if(a == "--repeats")
-      repeats = std::atoi(v.c_str());
-    else
-      return usage();
-  }
-  if((cube <= 0) == edges_file.empty() || (field != "sizes" && field != "feature" && field != "ellipsoids") ||
-     repeats < 1)
-    return usage();
+  measurement::Command_line line(argc, argv,
+                                 "(--cube N | --edges FILE) --field sizes|feature|ellipsoids [--repeats R]");
+  line.option("--cube", cube)
+    .option("--edges", edges_file)
+    .choice("--field", field, {"sizes", "feature", "ellipsoids"})
+    .option("--repeats", repeats)
+    .parse()
+    .require((cube > 0) != !edges_file.empty(), "give --cube N (N > 0) or --edges FILE")
+    .require(!field.empty(), "give --field")
+    .require(repeats >= 1, "--repeats must be >= 1");
 
   Part part;
   if(cube > 0) {
@@ -192,7 +182,7 @@ int main(int argc, char** argv)
   const auto ids = boost::make_iterator_property_map(part.global_id.begin(), index);
   const auto np = MG::parameters::gradation_ratio(1.5).communicator(world).vertex_global_id_map(ids);
 
-  std::vector<double> seconds;
+  std::vector<double> seconds, cpu_seconds;
   MG::Gradation_report report;
   for(int r = 0; r < repeats; ++r) {
     std::vector<double> h;
@@ -208,19 +198,24 @@ int main(int argc, char** argv)
     }
     world.barrier();
     const double start = MPI_Wtime();
+    const std::clock_t cpu_start = std::clock();
     if(field == "ellipsoids")
       report = MG::grade_metric_field(part.mesh, boost::make_iterator_property_map(M.begin(), index), np);
     else
       report = MG::grade_size_field(part.mesh, boost::make_iterator_property_map(h.begin(), index), np);
     const double mine = MPI_Wtime() - start;
-    double slowest = 0;
+    const double my_cpu = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    double slowest = 0, slowest_cpu = 0;
     boost::mpi::reduce(world, mine, slowest, boost::mpi::maximum<double>(), 0);
+    boost::mpi::reduce(world, my_cpu, slowest_cpu, boost::mpi::maximum<double>(), 0);
     seconds.push_back(slowest);
+    cpu_seconds.push_back(slowest_cpu);
     const std::uint64_t local_vertices = n;
     std::uint64_t held = 0;
     boost::mpi::reduce(world, local_vertices, held, std::plus<std::uint64_t>(), 0);
     if(world.rank() == 0)
       std::cout << "P " << world.size() << " field " << field << " repeat " << r << ": " << slowest << " s, "
+                << slowest_cpu << " s of processor time on the busiest process, "
                 << report.exchange_rounds << " rounds, "
                 << double(report.exchanged_bytes) / double(report.exchange_rounds) << " bytes per round, "
                 << held - report.number_of_vertices << " extra copies, "
@@ -229,7 +224,9 @@ int main(int argc, char** argv)
                 << (report.converged ? "" : ", NOT converged") << "\n";
   }
   std::sort(seconds.begin(), seconds.end());
+  std::sort(cpu_seconds.begin(), cpu_seconds.end());
   if(world.rank() == 0)
-    std::cout << "median P " << world.size() << " field " << field << ": " << seconds[seconds.size() / 2] << " s\n";
+    std::cout << "median P " << world.size() << " field " << field << ": " << seconds[seconds.size() / 2]
+              << " s wall, " << cpu_seconds[cpu_seconds.size() / 2] << " s of processor time on the busiest process\n";
   return 0;
 }

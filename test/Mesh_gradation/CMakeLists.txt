@@ -3,7 +3,8 @@ function(mesh_gradation_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags ${ARGN})
   target_compile_definitions(${name} PRIVATE MESH_GRADATION_DATA_DIR="${MESH_GRADATION_DATA_DIR}")
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+  # ${PROJECT_SOURCE_DIR}/test: the fuzz targets' invariant checks ("fuzz/invariant_checks.h").
+  target_include_directories(${name} PRIVATE ${MESH_GRADATION_EXAMPLES_DIR} ${PROJECT_SOURCE_DIR}/test)
   add_test(NAME ${name} COMMAND ${name})
   set_property(GLOBAL APPEND PROPERTY MESH_GRADATION_TEST_TARGETS ${name})
 endfunction()
@@ -32,12 +33,13 @@ if(TARGET CGAL::TBB_support)
   mesh_gradation_test(test_parallel CGAL::TBB_support)
 endif()
 
-# Medit and VTU files, and the command-line tool run on test/data (when the examples are built).
+# Medit and VTU files, and the command-line tool run on data/ (when the examples are built).
 mesh_gradation_test(test_io)
-target_compile_definitions(test_io PRIVATE MESH_GRADATION_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+target_include_directories(test_io PRIVATE ${PROJECT_SOURCE_DIR}/examples/Mesh_gradation_tool) # medit_measures.h
+target_compile_definitions(test_io PRIVATE MESH_GRADATION_TEST_DATA_DIR="${MESH_GRADATION_TEST_DATA_DIR}"
                                            MESH_GRADATION_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_io_output")
 if(MESH_GRADATION_BUILD_EXAMPLES)
-  # The target is defined later (examples/), which add_dependencies and $<TARGET_FILE> allow.
+  # The target is defined later (examples/Mesh_gradation_tool/), which add_dependencies and $<TARGET_FILE> allow.
   target_compile_definitions(test_io PRIVATE MESH_GRADATION_TOOL="$<TARGET_FILE:mesh_gradation>")
   add_dependencies(test_io mesh_gradation)
 endif()
@@ -48,7 +50,7 @@ if(MESH_GRADATION_WITH_MPI)
   add_executable(test_distributed test_distributed.cpp)
   target_link_libraries(test_distributed PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags MPI::MPI_CXX
                                                  Boost::mpi Boost::serialization)
-  target_include_directories(test_distributed PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+  target_include_directories(test_distributed PRIVATE ${MESH_GRADATION_EXAMPLES_DIR})
   if(TARGET CGAL::TBB_support)
     target_link_libraries(test_distributed PRIVATE CGAL::TBB_support)
   endif()
@@ -81,7 +83,7 @@ endforeach()
 # opened as one dataset by VTK's parallel reader, as ParaView does.
 if(MESH_GRADATION_VTK_PYTHON AND MESH_GRADATION_WITH_MPI AND MESH_GRADATION_BUILD_EXAMPLES)
   add_test(NAME pvtu_read_by_vtk COMMAND ${MESH_GRADATION_VTK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_pvtu.py
-                                         ${PROJECT_BINARY_DIR}/examples/distributed_cube.pvtu 6 3)
+                                         ${PROJECT_BINARY_DIR}/examples/Mesh_gradation/distributed_cube.pvtu 6 3)
   set_tests_properties(pvtu_read_by_vtk PROPERTIES FIXTURES_REQUIRED distributed_pvtu LABELS example)
 endif()
 if(MESH_GRADATION_VTK_PYTHON)
@@ -100,13 +102,13 @@ else()
   message(STATUS "Mesh_gradation: no python3 with VTK (apt-get install python3-vtk9), test vtu_read_by_vtk not run")
 endif()
 
-# The gmsh MSH writer, then gmsh as a client (examples/gmsh_background_field.cpp): skipped when
+# The gmsh MSH writer, then gmsh as a client (examples/Mesh_gradation/gmsh_background_field.cpp): skipped when
 # gmsh is not installed.
 mesh_gradation_test(test_gmsh_msh)
 target_compile_definitions(test_gmsh_msh PRIVATE MESH_GRADATION_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_gmsh_msh_output")
 if(MESH_GRADATION_BUILD_EXAMPLES)
   add_test(NAME gmsh_pipeline COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:gmsh_background_field>
-           -DGEO=${PROJECT_SOURCE_DIR}/examples/gmsh_layer.geo -DWORK=${CMAKE_CURRENT_BINARY_DIR}/gmsh_pipeline
+           -DGEO=${MESH_GRADATION_EXAMPLES_DIR}/gmsh_layer.geo -DWORK=${CMAKE_CURRENT_BINARY_DIR}/gmsh_pipeline
            -P ${CMAKE_CURRENT_SOURCE_DIR}/gmsh_pipeline.cmake)
   set_tests_properties(gmsh_pipeline PROPERTIES SKIP_RETURN_CODE 77 LABELS example)
   set_property(GLOBAL APPEND PROPERTY MESH_GRADATION_RUN_EXAMPLES gmsh_background_field.cpp)

@@ -1,38 +1,39 @@
 # Benchmarks: built with the project's own flags (-Wall -Wextra, -Werror with
-# MESH_GRADATION_WARNINGS_AS_ERRORS). Not run by ctest; see README.md.
+# MESH_GRADATION_WARNINGS_AS_ERRORS). Not run by ctest; see benchmark/README.md.
 # compare_versions/ is built by its own script: it compiles two versions of the
 # headers, this checkout's and an older one's, into one program.
 add_executable(bench_size_field bench_size_field.cpp)
+target_include_directories(bench_size_field PRIVATE ${MESH_GRADATION_EXAMPLES_DIR})
 target_link_libraries(bench_size_field PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
 
 add_executable(bench_metric_field bench_metric_field.cpp)
-target_include_directories(bench_metric_field PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+target_include_directories(bench_metric_field PRIVATE ${MESH_GRADATION_EXAMPLES_DIR})
 target_link_libraries(bench_metric_field PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
 
 add_executable(bench_eigensolver bench_eigensolver.cpp)
 target_link_libraries(bench_eigensolver PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
 
 add_executable(bench_local_regrading bench_local_regrading.cpp)
-target_include_directories(bench_local_regrading PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+target_include_directories(bench_local_regrading PRIVATE ${MESH_GRADATION_EXAMPLES_DIR})
 target_link_libraries(bench_local_regrading PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
 
 add_executable(bench_sizing_field bench_sizing_field.cpp)
-target_include_directories(bench_sizing_field PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+target_include_directories(bench_sizing_field PRIVATE ${MESH_GRADATION_EXAMPLES_DIR})
 target_link_libraries(bench_sizing_field PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
 
 add_executable(bench_baselines bench_baselines.cpp)
-target_include_directories(bench_baselines PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+target_include_directories(bench_baselines PRIVATE ${MESH_GRADATION_EXAMPLES_DIR})
 target_link_libraries(bench_baselines PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags)
 
 # The general traversal of tensor fields, on cubes, Delaunay and Mesh_3 meshes (TBB for --threads > 1).
 add_executable(bench_traversal bench_traversal.cpp)
-target_include_directories(bench_traversal PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+target_include_directories(bench_traversal PRIVATE ${MESH_GRADATION_EXAMPLES_DIR})
 target_link_libraries(bench_traversal PRIVATE CGAL::Mesh_gradation $<TARGET_NAME_IF_EXISTS:CGAL::TBB_support> mesh_gradation_project_flags)
 
 # The parallel traversal against the serial one (needs TBB).
 if(TARGET CGAL::TBB_support)
   add_executable(bench_parallel bench_parallel.cpp)
-  target_include_directories(bench_parallel PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+  target_include_directories(bench_parallel PRIVATE ${MESH_GRADATION_EXAMPLES_DIR})
   target_link_libraries(bench_parallel PRIVATE CGAL::Mesh_gradation CGAL::TBB_support mesh_gradation_project_flags)
 endif()
 
@@ -41,3 +42,10 @@ add_executable(bench_machine bench_machine.cpp)
 target_link_libraries(bench_machine PRIVATE mesh_gradation_project_flags)
 find_package(Threads REQUIRED)
 target_link_libraries(bench_machine PRIVATE Threads::Threads)
+
+# Distributed grading under MPI (run_distributed_benchmark.sh runs it with 1, 2 and 4 processes).
+if(MESH_GRADATION_WITH_MPI)
+  add_executable(bench_distributed bench_distributed.cpp)
+  target_link_libraries(bench_distributed PRIVATE CGAL::Mesh_gradation MPI::MPI_CXX Boost::mpi
+                                                  mesh_gradation_project_flags)
+endif()
