@@ -36,11 +36,6 @@
 #include <string>
 #include <vector>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#include <unistd.h>
-#endif
-
 namespace MG = CGAL::Mesh_gradation;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef K::Point_2 Point_2;
@@ -316,69 +311,31 @@ TEST_CASE("edge flags: queued and stalled bits, across word boundaries, plain an
   check_edge_flags<true>();
 }
 
-TEST_CASE("arrays on huge pages: the contents of reserve() and assign(), storage kept when large enough")
+TEST_CASE("large vectors: growth, resize and shrink keep every element")
 {
-  // Arrays of 8 MiB and more are advised (from 4 MiB); their contents must not depend on it.
-  std::vector<std::uint32_t> v{1, 2, 3};
-  MG::internal::reserve_on_huge_pages(v, std::size_t(3) << 20);
-  CHECK(v.size() == 3 && v[0] == 1 && v[1] == 2 && v[2] == 3 && v.capacity() >= (std::size_t(3) << 20));
-  const std::uint32_t* data = v.data();
-  MG::internal::assign_on_huge_pages(v, std::size_t(2) << 20, std::uint32_t(7));
-  CHECK(v.data() == data); // the capacity sufficed: no new storage
-  CHECK(v.size() == (std::size_t(2) << 20) &&
-        std::count(v.begin(), v.end(), std::uint32_t(7)) == std::ptrdiff_t(v.size()));
-  std::vector<double> w(5, 1.);
-  MG::internal::assign_on_huge_pages(w, std::size_t(1) << 20, 0.5); // grows: new storage
-  CHECK(w.size() == (std::size_t(1) << 20) && std::count(w.begin(), w.end(), 0.5) == std::ptrdiff_t(w.size()));
-  MG::internal::assign_on_huge_pages(w, 4, 2.); // small: no hint, the same as assign()
-  CHECK(w.size() == 4 && std::count(w.begin(), w.end(), 2.) == 4);
-
-  // Mapped_allocator: growth from the heap (small) to mapped arrays (from 2 MiB) keeps every element.
-  std::vector<std::uint64_t, MG::internal::Mapped_allocator<std::uint64_t> > mapped;
+  // With CGAL_MESH_GRADATION_USE_HUGE_PAGES, arrays from 2 MiB are mapped
+  // (rounded up to whole 2 MiB pages) and small ones come from the heap:
+  // growth from one to the other must keep every element.
+  MG::internal::Large_vector<std::uint64_t> grown;
   for(std::uint64_t i = 0; i < (std::uint64_t(3) << 20); ++i)
-    mapped.push_back(i * i);
+    grown.push_back(i * i);
   std::size_t wrong = 0;
-  for(std::uint64_t i = 0; i < mapped.size(); ++i)
-    wrong += mapped[i] != i * i;
-  CHECK(mapped.size() == (std::size_t(3) << 20) && wrong == 0);
-  decltype(mapped)().swap(mapped); // unmapped
-  CHECK(mapped.capacity() == 0);
-  // A mapped vector of a length that is not a whole number of 2 MiB pages
-  // (mapped rounded up): resize(), fill, read back, shrink, free.
-  MG::internal::Mapped_vector<std::uint32_t> unfilled;
-  unfilled.resize((std::size_t(3) << 20) / 4 + 5);
-  for(std::size_t i = 0; i < unfilled.size(); ++i)
-    unfilled[i] = std::uint32_t(3 * i);
+  for(std::uint64_t i = 0; i < grown.size(); ++i)
+    wrong += grown[i] != i * i;
+  CHECK(grown.size() == (std::size_t(3) << 20) && wrong == 0);
+  decltype(grown)().swap(grown);
+  CHECK(grown.capacity() == 0);
+  // A length that is not a whole number of 2 MiB pages: resize(), fill, read back, shrink, free.
+  MG::internal::Large_vector<std::uint32_t> filled;
+  filled.resize((std::size_t(3) << 20) / 4 + 5);
+  for(std::size_t i = 0; i < filled.size(); ++i)
+    filled[i] = std::uint32_t(3 * i);
   wrong = 0;
-  for(std::size_t i = 0; i < unfilled.size(); ++i)
-    wrong += unfilled[i] != 3 * i;
-  unfilled.resize(10);
-  unfilled.shrink_to_fit(); // to the heap
-  CHECK(wrong == 0 && unfilled.size() == 10 && unfilled[9] == 27);
-  // populate_pages() faults in a mapped array's pages at once (where the
-  // kernel does: Linux 5.14 and later) and keeps what they hold; resize()
-  // had faulted none of them in.
-#if defined(__linux__) && !defined(CGAL_MESH_GRADATION_NO_HUGE_PAGES)
-  {
-    const std::size_t bytes = std::size_t(6) << 20, page = std::size_t(sysconf(_SC_PAGESIZE));
-    const auto resident_pages = [page](const void* p, std::size_t length) {
-      std::vector<unsigned char> in_core((length + page - 1) / page);
-      CHECK(mincore(const_cast<void*>(p), length, in_core.data()) == 0);
-      return std::size_t(std::count_if(in_core.begin(), in_core.end(), [](unsigned char c) { return (c & 1) != 0; }));
-    };
-    MG::internal::Mapped_vector<std::uint32_t> arcs;
-    arcs.resize(bytes / 4);
-    CHECK(resident_pages(arcs.data(), bytes) == 0);
-    arcs[0] = 42;
-    arcs.back() = 43;
-    const std::size_t touched = resident_pages(arcs.data(), bytes);
-    CHECK(touched >= 2 && touched < bytes / page);
-    if(MG::internal::populate_pages(arcs.data(), bytes))
-      CHECK(resident_pages(arcs.data(), bytes) == bytes / page);
-    CHECK(arcs[0] == 42 && arcs.back() == 43);
-    CHECK(!MG::internal::populate_pages(arcs.data(), 4096)); // under 2 MiB: nothing asked
-  }
-#endif
+  for(std::size_t i = 0; i < filled.size(); ++i)
+    wrong += filled[i] != 3 * i;
+  filled.resize(10);
+  filled.shrink_to_fit();
+  CHECK(wrong == 0 && filled.size() == 10 && filled[9] == 27);
 
   // Axis_sizes::set() takes only diagonal tensors with finite positive entries.
   const MG::Eigen_metric_kernel<double, 3> kernel;

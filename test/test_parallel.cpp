@@ -660,7 +660,7 @@ TEST_CASE("a few far outliers do not choose the blocks' axis")
   // Oracle: the quantile slabs of the sorted x coordinates.
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> uniform(0, 1);
-  MG::internal::Mapped_vector<std::array<double, 3> > position;
+  MG::internal::Large_vector<std::array<double, 3> > position;
   for(int i = 0; i < 30000; ++i) {
     const double x = uniform(rng), y = 0.5 * uniform(rng), z = 0.5 * uniform(rng);
     position.push_back({x, y, z});
@@ -684,7 +684,7 @@ TEST_CASE("a few far outliers do not choose the blocks' axis")
   CHECK(slabs);
   // Without a side much narrower, the box decides, the last of equal sides first: z for a cube.
   const Cube_mesh cube(24);
-  MG::internal::Mapped_vector<std::array<double, 3> > grid;
+  MG::internal::Large_vector<std::array<double, 3> > grid;
   for(const auto& p : cube.points)
     grid.push_back({p[0], p[1], p[2]});
   CHECK(MG::internal::Vertex_blocks::slab_axis(grid) == 2);
