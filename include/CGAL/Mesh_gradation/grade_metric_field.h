@@ -18,7 +18,6 @@
 #include <CGAL/Mesh_gradation/internal/common_parameters.h>
 #include <CGAL/Mesh_gradation/internal/error_messages.h>
 #include <CGAL/Mesh_gradation/internal/exact_size_gradation.h>
-#include <CGAL/Mesh_gradation/internal/huge_pages.h>
 #include <CGAL/Mesh_gradation/internal/parallel_for.h>
 #include <CGAL/Mesh_gradation/internal/parallel_gradation.h>
 #include <CGAL/Mesh_gradation/internal/per_axis_gradation.h>
@@ -313,15 +312,8 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
   std::array<double, D> first_sizes;
   bool per_axis = cap >= std::size_t(D) * m && internal::law_grades_per_axis(kernel, law) && n > 0 &&
                   axes.sizes_of(kernel, symmetric(get(metrics, snapshot.vertices[0])), first_sizes);
-  if(per_axis) {
+  if(per_axis)
     axes.resize(n);
-    // The threads below write the sizes all over their arrays at once: their
-    // pages are faulted in first, on this thread (huge_pages.h; on a
-    // million-vertex cube, the reading took 12 ms against 18).
-    if constexpr(parallel)
-      for(auto& sizes : axes.size)
-        internal::populate_pages(sizes.data(), sizes.size() * sizeof(double));
-  }
   std::atomic<std::size_t> first_invalid(none), first_not_diagonal(none);
   internal::for_each_range<parallel>(validate || per_axis ? n : 0, [&](std::size_t begin, std::size_t end) {
     for(std::size_t i = begin; i < end && i < first_invalid.load(); ++i) {
@@ -360,7 +352,7 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
     snapshot.renumber_along_hilbert_curve();
   std::vector<Metric> values;
   if(!per_axis) {
-    internal::reserve_on_huge_pages(values, n);
+    values.reserve(n);
     for(std::size_t i = 0; i < n; ++i)
       values.push_back(symmetric(get(metrics, snapshot.vertices[i])));
   }

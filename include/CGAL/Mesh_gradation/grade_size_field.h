@@ -15,7 +15,6 @@
 #include <CGAL/Mesh_gradation/internal/error_messages.h>
 #include <CGAL/Mesh_gradation/internal/exact_size_gradation.h>
 #include <CGAL/Mesh_gradation/internal/frozen_size_bounds.h>
-#include <CGAL/Mesh_gradation/internal/huge_pages.h>
 #include <CGAL/Mesh_gradation/internal/parallel_gradation.h>
 #include <CGAL/Mesh_gradation/parameters.h>
 
@@ -201,7 +200,6 @@ Gradation_report grade_size_field(const Graph& g, SizeMap sizes,
   const std::size_t n = snapshot.number_of_vertices();
 
   std::vector<double> h;
-  internal::reserve_on_huge_pages(h, n);
   h.resize(n);
   const auto bad_size = [](double x) { return !(x > 0.) || !std::isfinite(x); };
   for(std::size_t i = 0; i < n; ++i) {

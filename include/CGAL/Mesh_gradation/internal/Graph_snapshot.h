@@ -97,11 +97,11 @@ struct Graph_snapshot
   static constexpr int dimension = Parameters::dimension;
 
   Edge_graph<dimension> graph;
-  Mapped_vector<vertex_descriptor> vertices;
+  Large_vector<vertex_descriptor> vertices;
   Vertex_blocks blocks; // with Parallel only
   // The number in the graph's enumeration, by number, where the snapshot
   // renumbered the vertices block after block; empty where it did not.
-  Mapped_vector<std::uint32_t> graph_number;
+  Large_vector<std::uint32_t> graph_number;
 
   Graph_snapshot(const Graph& g, const NamedParameters& np, const char* function_name,
                  Row_order order = Row_order::sorted)
@@ -116,7 +116,7 @@ struct Graph_snapshot
       else
         (void)this; // clang's -Wunused-lambda-capture in a sequential instantiation
     };
-    const auto renumber = [this]() -> const Mapped_vector<std::uint32_t>& {
+    const auto renumber = [this]() -> const Large_vector<std::uint32_t>& {
       if constexpr(Parallel)
         if(!blocks.numbering_follows_blocks())
           graph_number = blocks.renumber_block_after_block();
@@ -162,9 +162,9 @@ struct Graph_snapshot
         renumbered.row_begin[k] + (graph.row_begin[order[k] + 1] - graph.row_begin[order[k]]);
     renumbered.arc_target.resize(graph.number_of_arcs()); // unwritten: filled below
     renumbered.position.resize(n);
-    Mapped_vector<vertex_descriptor> renumbered_vertices;
+    Large_vector<vertex_descriptor> renumbered_vertices;
     renumbered_vertices.reserve(n);
-    Mapped_vector<std::uint32_t> renumbered_graph_number(n);
+    Large_vector<std::uint32_t> renumbered_graph_number(n);
     for(std::size_t k = 0; k < n; ++k) {
       const std::size_t u = order[k];
       std::size_t a = renumbered.row_begin[k];
@@ -199,9 +199,9 @@ struct Graph_snapshot
 
   /// The vertices, by number, in the order of the graph's enumeration, where
   /// the snapshot renumbered them; empty where it did not.
-  Mapped_vector<std::uint32_t> graph_order() const
+  Large_vector<std::uint32_t> graph_order() const
   {
-    Mapped_vector<std::uint32_t> order(graph_number.size());
+    Large_vector<std::uint32_t> order(graph_number.size());
     for(std::size_t i = 0; i < order.size(); ++i)
       order[graph_number[i]] = std::uint32_t(i);
     return order;
@@ -211,7 +211,7 @@ struct Graph_snapshot
   template <class F>
   void for_each_in_graph_order(const F& f) const
   {
-    const Mapped_vector<std::uint32_t> order = graph_order();
+    const Large_vector<std::uint32_t> order = graph_order();
     for(std::size_t j = 0; j < number_of_vertices(); ++j)
       f(order.empty() ? j : std::size_t(order[j]));
   }

@@ -9,7 +9,6 @@
 #include <CGAL/Mesh_gradation/Invalid_input_error.h>
 #include <CGAL/Mesh_gradation/internal/Graph_snapshot.h>
 #include <CGAL/Mesh_gradation/internal/error_messages.h>
-#include <CGAL/Mesh_gradation/internal/huge_pages.h>
 #include <CGAL/Mesh_gradation/internal/parallel_for.h>
 #include <CGAL/Mesh_gradation/parameters.h>
 

@@ -28,7 +28,7 @@
 #include <CGAL/Mesh_gradation/internal/Edge_table.h>
 #include <CGAL/Mesh_gradation/internal/Vertex_blocks.h>
 #include <CGAL/Mesh_gradation/internal/exact_size_gradation.h>
-#include <CGAL/Mesh_gradation/internal/huge_pages.h>
+#include <CGAL/Mesh_gradation/internal/Large_vector.h>
 #include <CGAL/Mesh_gradation/internal/parallel_for.h>
 #include <CGAL/Mesh_gradation/internal/sweep_traversal.h>
 
@@ -231,8 +231,8 @@ public:
                          const std::vector<unsigned char>& seeds = {}) const
   {
     const std::size_t n = graph_.number_of_vertices();
-    Mapped_vector<int> stamp;
-    assign_on_huge_pages(stamp, n, seeds.empty() ? 0 : -1);
+    Large_vector<int> stamp;
+    stamp.assign(n, seeds.empty() ? 0 : -1);
     for(std::size_t v = 0; v < seeds.size(); ++v)
       if(seeds[v])
         stamp[v] = 0;

@@ -24,7 +24,7 @@
 
 #include <CGAL/Mesh_gradation/internal/Edge_graph.h>
 #include <CGAL/Mesh_gradation/internal/exact_size_gradation.h>
-#include <CGAL/Mesh_gradation/internal/huge_pages.h>
+#include <CGAL/Mesh_gradation/internal/Large_vector.h>
 #include <CGAL/Mesh_gradation/internal/parallel_for.h>
 #include <CGAL/Mesh_gradation/internal/parallel_gradation.h>
 
@@ -85,11 +85,11 @@ bool law_grades_per_axis(const Kernel&, const Law& law)
 template <int D>
 struct Axis_sizes
 {
-  std::array<Mapped_vector<double>, D> size;
+  std::array<Large_vector<double>, D> size;
 
-  /// Room for the sizes of n vertices, left unwritten for set(), which
-  /// several threads may call at once for different vertices: every vertex
-  /// must be set() before the sizes are read.
+  /// Room for the sizes of n vertices, to be written by set(), which several
+  /// threads may call at once for different vertices: every vertex must be
+  /// set() before the sizes are read.
   void resize(std::size_t n)
   {
     for(int k = 0; k < D; ++k)
