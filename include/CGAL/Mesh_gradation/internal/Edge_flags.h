@@ -3,8 +3,8 @@
 //
 // The traversal's two flags per edge name, a bit each: whether the edge is
 // queued, and whether its last visit stalled (asked for a change that left
-// both values as they were, bit for bit). A byte per name would take 14 MiB
-// on a million-vertex cube; the bits take 1.7 MiB and stay in cache.
+// both values as they were, bit for bit). Bits, not bytes: eight times less
+// memory, so that the flags of a large mesh stay in cache.
 //
 // In a parallel run, scopes that run at the same time change the bits of
 // different edges in the same words: with `Concurrent`, each change is an

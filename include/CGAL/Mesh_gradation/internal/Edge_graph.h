@@ -11,13 +11,13 @@
 // vertex number, which the traversal needs (Edge_table.h).
 //
 // Edge lengths are computed from the coordinates when they are needed, not
-// stored: on a million vertices, writing 8 bytes per arc and faulting their
-// pages in cost more than the square roots (benchmark/README.md).
+// stored: the algorithms are bound by memory traffic, and 8 more bytes per
+// arc, written once and read again, cost more than the square roots.
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_EDGE_GRAPH_H
 #define CGAL_MESH_GRADATION_INTERNAL_EDGE_GRAPH_H
 
-#include <CGAL/Mesh_gradation/internal/huge_pages.h>
+#include <CGAL/Mesh_gradation/internal/Large_vector.h>
 #include <CGAL/Mesh_gradation/internal/parallel_for.h>
 
 #include <algorithm>
@@ -38,9 +38,9 @@ struct Edge_graph
   static constexpr int dimension = Dimension;
 
   /// arcs of vertex u: [row_begin[u], row_begin[u+1])
-  Mapped_vector<std::size_t> row_begin{0};
-  Mapped_vector<Vertex_id> arc_target;
-  Mapped_vector<std::array<double, Dimension> > position;
+  Large_vector<std::size_t> row_begin{0};
+  Large_vector<Vertex_id> arc_target;
+  Large_vector<std::array<double, Dimension> > position;
 
   std::size_t number_of_vertices() const { return row_begin.size() - 1; }
   std::size_t number_of_arcs() const { return arc_target.size(); }

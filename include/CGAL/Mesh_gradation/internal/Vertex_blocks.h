@@ -11,7 +11,7 @@
 #define CGAL_MESH_GRADATION_INTERNAL_VERTEX_BLOCKS_H
 
 #include <CGAL/Mesh_gradation/internal/Edge_graph.h>
-#include <CGAL/Mesh_gradation/internal/huge_pages.h>
+#include <CGAL/Mesh_gradation/internal/Large_vector.h>
 #include <CGAL/Mesh_gradation/internal/parallel_for.h>
 
 #include <boost/range/iterator_range.hpp>
@@ -32,7 +32,7 @@ namespace internal {
 /// elements) for k in (first, last), where [q(first), q(last)) holds the
 /// elements of those ranks, in any order (they are reordered). Halves of the
 /// range run at the same time; each bound is read before its halves move it.
-inline void find_quantiles(Mapped_vector<double>& x, std::size_t count, std::size_t first, std::size_t last,
+inline void find_quantiles(Large_vector<double>& x, std::size_t count, std::size_t first, std::size_t last,
                            std::vector<double>& bound)
 {
   if(last - first < 2)
@@ -75,16 +75,16 @@ public:
 
   /// The blocks of the vertices at `position` (by number).
   template <std::size_t Dimension>
-  explicit Vertex_blocks(const Mapped_vector<std::array<double, Dimension> >& position)
+  explicit Vertex_blocks(const Large_vector<std::array<double, Dimension> >& position)
     : count_(count_for(position.size())), member_begin_(count_ + 1, 0)
   {
     const std::size_t n = position.size();
-    block_.resize(n); // unwritten: filled below
+    block_.resize(n);
     if(count_ > 1) {
       const std::size_t axis = slab_axis(position);
       // The count - 1 quantiles along it.
-      Mapped_vector<double> x;
-      x.resize(n); // unwritten: filled on several threads
+      Large_vector<double> x;
+      x.resize(n);
       for_each_range_in_parallel(n, [&](std::size_t begin, std::size_t end) {
         for(std::size_t v = begin; v < end; ++v)
           x[v] = position[v][axis];
@@ -99,8 +99,8 @@ public:
     } else {
       std::fill(block_.begin(), block_.end(), static_cast<unsigned char>(0));
     }
-    // The members, block after block, in one array (on huge pages: 16 lists
-    // of 64K vertices faulted theirs in 4 KiB at a time, 15 ms on the cube).
+    // The members, block after block, in one array (one allocation, not one
+    // growing list per block).
     for(std::size_t v = 0; v < n; ++v)
       ++member_begin_[block_[v] + 1];
     for(std::size_t b = 0; b < count_; ++b)
@@ -126,7 +126,7 @@ public:
   /// Where no side is much narrower in the sample (a cube, uniform points:
   /// the spreads differ only by the sample's noise), the box decides alone.
   template <std::size_t Dimension>
-  static std::size_t slab_axis(const Mapped_vector<std::array<double, Dimension> >& position)
+  static std::size_t slab_axis(const Large_vector<std::array<double, Dimension> >& position)
   {
     const std::size_t n = position.size(), stride = (std::max)(std::size_t(1), n / 8192);
     std::array<double, Dimension> lo = position[0], hi = lo, spread;
@@ -196,10 +196,10 @@ public:
   /// Renumbers the vertices block after block, each block's in increasing
   /// order, so that every block's numbers are consecutive and the numbering
   /// follows the blocks. Returns the old numbers, by new number.
-  Mapped_vector<std::uint32_t> renumber_block_after_block()
+  Large_vector<std::uint32_t> renumber_block_after_block()
   {
     renumbered_ = true;
-    Mapped_vector<std::uint32_t> old_number = std::move(members_);
+    Large_vector<std::uint32_t> old_number = std::move(members_);
     members_.resize(old_number.size()); // unwritten: filled below
     for_each_index_in_parallel(count_, [&](std::size_t b) {
       for(std::size_t v = member_begin_[b]; v < member_begin_[b + 1]; ++v) {
@@ -238,9 +238,9 @@ public:
   /// Whether the smallest sizes of `h` lie in few blocks: more than half of
   /// the blocks have no size within twice the smallest. A front from those
   /// few then crosses the others one round at a time, and each block it
-  /// reaches redoes the work of its first round (the seed's example 1 on the
-  /// million-vertex cube: a slab of small z-sizes across the blocks' axis,
-  /// graded no faster on two threads than on one).
+  /// reaches redoes the work of its first round (as in the seed's example 1
+  /// on a cube: a slab of small z-sizes across the blocks' axis, where the
+  /// blocks' threads would only wait for the front).
   template <class Sizes>
   bool smallest_sizes_in_few_blocks(const Sizes& h) const
   {
@@ -272,9 +272,9 @@ public:
 
 private:
   std::size_t count_;
-  Mapped_vector<unsigned char> block_; // block of each vertex
+  Large_vector<unsigned char> block_; // block of each vertex
   std::vector<std::size_t> member_begin_; // block b's members: [member_begin_[b], member_begin_[b + 1])
-  Mapped_vector<std::uint32_t> members_;
+  Large_vector<std::uint32_t> members_;
   bool renumbered_ = false;
 };
 

@@ -11,7 +11,7 @@
 //    tables below, which are used instead);
 //  - a handle (triangulations, Polyhedron_3, Linear_cell_complex): elements
 //    live in runs of consecutive addresses, found through a hash table of
-//    memory pages (no hashing of a million pointers);
+//    memory pages (no hashing of every vertex's pointer);
 //  - anything else: a hash map.
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_VERTEX_NUMBERING_H
@@ -111,10 +111,10 @@ private:
 /// blocks: about 350 runs for a million vertices; a list's separate
 /// allocations: one element per run). A hash table maps each 4 KiB page to
 /// the runs that overlap it, so that a lookup is one probe and a search among
-/// the few runs of one page. (A binary search over all the runs took 36 ns a
-/// lookup, 0.9 of the 1.1 s that a million-point Delaunay triangulation's
-/// edge scan took; the lookups come in no order, so a cache of the last run
-/// missed.) Lookups only read: several threads can search at once.
+/// the few runs of one page. (A binary search over all the runs costs a
+/// cache miss per step, on every lookup of an edge scan; the lookups come in
+/// no order, so a cache of the last run would miss.) Lookups only read:
+/// several threads can search at once.
 template <class T>
 class Address_numbering
 {

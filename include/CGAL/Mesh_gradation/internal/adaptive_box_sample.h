@@ -54,8 +54,8 @@ std::vector<std::pair<std::array<double, 3>, double> > adaptive_box_sample(const
   const auto key = [N](std::uint64_t i, std::uint64_t j, std::uint64_t k) { return i + (N + 1) * (j + (N + 1) * k); };
   // Lattice points are moved by a deterministic offset of at most 1 % of the
   // finest spacing: an exact lattice is the worst case for Delaunay (8
-  // cospherical points per cell, every predicate decided in exact arithmetic,
-  // 10x slower); `f` is evaluated where the sample is.
+  // cospherical points per cell, every predicate decided in exact
+  // arithmetic); `f` is evaluated where the sample is.
   const auto jitter = [](std::uint64_t k, int axis) {
     std::uint64_t z = k * 3 + std::uint64_t(axis) + 0x9E3779B97F4A7C15ull; // splitmix64
     z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;

@@ -105,8 +105,8 @@ public:
     if(tr.dimension() < 3)
       return;
     // About 8 background vertices per grid cell, from 16^3 to 128^3 cells, so
-    // that walks stay short on large backgrounds (a 16^3 grid on 930 000
-    // vertices left 3.4 us per query in random order).
+    // that walks stay short on large backgrounds (a fixed grid would leave
+    // long walks between its points where the background has many vertices).
     resolution_ = int(std::lround(std::cbrt(double(tr.number_of_vertices()) / 8)));
     resolution_ = resolution_ < 16 ? 16 : (resolution_ > 128 ? 128 : resolution_);
     box_ = CGAL::Bbox_3();

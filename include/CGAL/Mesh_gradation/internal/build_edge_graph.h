@@ -21,7 +21,7 @@
 #include <CGAL/Mesh_gradation/internal/Edge_graph.h>
 #include <CGAL/Mesh_gradation/internal/Vertex_numbering.h>
 #include <CGAL/Mesh_gradation/internal/error_messages.h>
-#include <CGAL/Mesh_gradation/internal/huge_pages.h>
+#include <CGAL/Mesh_gradation/internal/Large_vector.h>
 #include <CGAL/Mesh_gradation/internal/parallel_for.h>
 #include <CGAL/Mesh_gradation/internal/point_access.h>
 
@@ -60,7 +60,8 @@ struct Has_edge_parts<Traits, Graph,
 /// one after the other, first to last if `Forward`, else last to first. (`f`
 /// is taken by value, and should capture by value what its loop reads: held
 /// by reference, each would be read again after every store of a vertex
-/// number, which may alias it: the placement below took 14 ms, against 8.7.)
+/// number, which may alias it, and the placement below would read them again
+/// for every arc it writes.)
 template <bool Forward, class PairLists, class F>
 void for_each_pair_between(const PairLists& lists, std::size_t begin, std::size_t end, F f)
 {
@@ -88,15 +89,15 @@ void for_each_pair_between(const PairLists& lists, std::size_t begin, std::size_
 /// descriptors and the points to the numbering given as the old numbers by
 /// new number, on several threads.
 template <class Id, class Pairs, class Descriptors, class Positions>
-void renumber_pairs(const Mapped_vector<Id>& old_number, Pairs& pairs, Mapped_vector<std::size_t>& degree,
+void renumber_pairs(const Large_vector<Id>& old_number, Pairs& pairs, Large_vector<std::size_t>& degree,
                     Descriptors& vertex_list, Positions& position)
 {
   const std::size_t n = old_number.size();
-  Mapped_vector<Id> new_number;
-  Mapped_vector<std::size_t> new_degree;
+  Large_vector<Id> new_number;
+  Large_vector<std::size_t> new_degree;
   Descriptors new_list;
   Positions new_position;
-  new_number.resize(n); // all unwritten: filled below
+  new_number.resize(n); // all filled below
   new_degree.resize(n + 1);
   new_list.resize(n);
   new_position.resize(n);
@@ -132,7 +133,7 @@ template <int Dimension, class Traits, bool Parallel, class Graph, class VertexP
           class Numbering, class BesideEdges, class Renumber>
 void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTraits& gt,
                       Numbering& numbering, const char* function_name,
-                      Mapped_vector<typename Traits::vertex_descriptor>& vertex_list,
+                      Large_vector<typename Traits::vertex_descriptor>& vertex_list,
                       Edge_graph<Dimension>& graph, const BesideEdges& beside_edges, const Renumber& renumber)
 {
   typedef Metric_geometry<Dimension> Geometry;
@@ -142,12 +143,12 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   vertex_list.clear();
   graph.position.clear();
   {
-    // Growing these arrays one vertex at a time copied them over and over:
-    // counting first halves the vertex pass (90 -> 45 ms on a million vertices).
+    // Counted first, so that these arrays are not copied over and over as
+    // they grow one vertex at a time.
     const auto range = Traits::vertices(g);
     const std::size_t count = std::size_t(std::distance(range.begin(), range.end()));
-    reserve_on_huge_pages(vertex_list, count);
-    reserve_on_huge_pages(graph.position, count);
+    vertex_list.reserve(count);
+    graph.position.reserve(count);
     numbering.reserve(count);
   }
   for(const auto& v : Traits::vertices(g)) {
@@ -161,12 +162,8 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   }
   const std::size_t n = vertex_list.size();
   // The coordinates, on several threads with `Parallel` (the point map is
-  // only read), into storage that resize() leaves unwritten, and faulted in
-  // first on this thread if several write it. An error names the first
-  // vertex by number, as one pass would.
+  // only read). An error names the first vertex by number, as one pass would.
   graph.position.resize(n);
-  if constexpr(Parallel)
-    populate_pages(graph.position.data(), n * sizeof(graph.position[0]));
   std::atomic<std::size_t> first_not_finite(n);
   for_each_range<Parallel>(n, [&](std::size_t begin, std::size_t end) {
     for(std::size_t i = begin; i < end; ++i) {
@@ -196,23 +193,23 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
 
   // Edges, as pairs of numbers, and the degrees; loops dropped. (Volume
   // meshes have about 7 edges per vertex; reserving address space only costs
-  // what is touched.) On a million vertices the snapshot is bound by memory
-  // traffic and first-touch page faults, not arithmetic, so every array below
-  // is written once and no scratch array is kept that can be avoided.
+  // what is touched.) On a large mesh the snapshot is bound by memory
+  // traffic, not arithmetic, so every array below is written once and no
+  // scratch array is kept that can be avoided.
   // With `Parallel`, traits that enumerate their edges in parts (an optional
   // member, see GradationGraphTraits) enumerate them on several threads, two
   // parts per thread (the blocks are cut beside them), each part into its own
   // list and degree counts, added up after. (The counts are 32-bit: a part's
   // two-sided count of one vertex would need 32 GiB of its pairs to overflow.)
   auto& row = graph.row_begin;
-  Mapped_vector<Id> target;
-  typedef std::vector<std::pair<Id, Id>, Mapped_allocator<std::pair<Id, Id> > > Pair_list;
+  Large_vector<Id> target;
+  typedef Large_vector<std::pair<Id, Id> > Pair_list;
   constexpr bool in_parts = Parallel && Has_edge_parts<Traits, Graph>::value;
   const std::size_t edge_parts = in_parts ? (std::min)(2 * number_of_threads(), std::size_t(8)) : 1;
   std::vector<Pair_list> pairs(edge_parts); // by part, in order; freed once placed
   const auto enumerate = [&](std::size_t part, auto& count) {
     Pair_list& list = pairs[part];
-    reserve_on_huge_pages(list, 8 * n / edge_parts);
+    list.reserve(8 * n / edge_parts);
     const auto add = [&](const auto& a, const auto& b) {
       const Id u = numbering.find(a), v = numbering.find(b);
       if(u == no_number || v == no_number)
@@ -221,8 +218,6 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
                                     " (or the vertex_index_map is inconsistent)",
                                   "graph");
       if(u != v) {
-        if(list.size() == list.capacity()) // 3D triangulations report edges more than once
-          reserve_on_huge_pages(list, 2 * list.size());
         list.emplace_back(u, v);
         ++count[u + 1];
         ++count[v + 1];
@@ -234,14 +229,14 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
       Traits::for_each_edge(g, add);
   };
   const auto edge_pass = [&] {
-    assign_on_huge_pages(row, n + 1, std::size_t(0));
+    row.assign(n + 1, std::size_t(0));
     if(edge_parts == 1) {
       enumerate(0, row);
       return;
     }
-    std::vector<Mapped_vector<Id> > count(edge_parts);
+    std::vector<Large_vector<Id> > count(edge_parts);
     for_each_index_in_parallel(edge_parts, [&](std::size_t part) {
-      assign_on_huge_pages(count[part], n + 1, Id(0));
+      count[part].assign(n + 1, Id(0));
       enumerate(part, count[part]);
     });
     for_each_range_in_parallel(n, [&](std::size_t begin, std::size_t end) {
@@ -256,7 +251,7 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
     edge_pass();
     beside_edges();
   }
-  const Mapped_vector<Id>& old_number = renumber();
+  const Large_vector<Id>& old_number = renumber();
   if(!old_number.empty())
     renumber_pairs(old_number, pairs, row, vertex_list, graph.position);
 
@@ -266,7 +261,7 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   // row (when the caller asks for sorted rows) is quick.
   for(std::size_t i = 0; i < n; ++i)
     row[i + 1] += row[i];
-  target.resize(row[n]); // unwritten: the loops below write each entry once
+  target.resize(row[n]); // the loops below write each entry once
   // One thread places the pairs last to first, each arc at the end of its
   // row, which moves down: row[u + 1] ends as row u's beginning. With
   // `Parallel`, the rows are cut into ranges, two threads to a range, each
@@ -274,24 +269,22 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   // the pairs, first to last from each row's beginning, the other those of
   // the second half, last to first from each row's end. The two meet where
   // the row's arcs of the first half end, without counting them first, and
-  // the rows are those of one thread, whatever the threads. On a
-  // million-vertex cube, on two threads, the placement takes 7.5 ms, against
-  // 14 when each thread read all the pairs for its own rows, and 8.7 when that
-  // loop too captured by value (see for_each_pair_between()).
-  // The arcs' pages, and the threads' cursors (16 bytes per vertex), are
-  // faulted in first, here, so that the threads do not fault them at once
-  // (huge_pages.h: 50 against 16 ms on a million-vertex cube, on a VM).
+  // the rows are those of one thread, whatever the threads. The placement is
+  // bound by reading the pairs: with one thread to a range, each thread would
+  // read all of them; with two, a range's threads read them once between
+  // them, so that two threads read them once, as one thread does, and each
+  // range added reads them once more for a share of the writes. Hence at most
+  // 8 threads (4 ranges) here, and the parts of the repeats' pass below,
+  // which reads only its own rows, are as many.
   const std::size_t parts = Parallel ? (std::min)(number_of_threads(), std::size_t(8)) : 1;
   std::size_t pair_count = 0;
   for(const Pair_list& list : pairs)
     pair_count += list.size();
   Id* const arcs = target.data();
   if(parts > 1) {
-    populate_pages(target.data(), target.size() * sizeof(Id));
     // Where the threads place their rows' next arcs: the first n for those
     // that fill the rows from their beginnings, the last n from their ends.
-    Mapped_vector<std::size_t> next_arc(2 * n);
-    populate_pages(next_arc.data(), next_arc.size() * sizeof(std::size_t));
+    Large_vector<std::size_t> next_arc(2 * n);
     // (never 0: parts > 1 here, but clang warns of a division by zero where
     // parts is the constant 1 of a sequential instantiation)
     const std::size_t ranges = (std::max)(parts / 2, std::size_t(1));
@@ -330,13 +323,11 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
   // Repeats (3D triangulations report an edge from each cell around it) are
   // dropped by marking each neighbour with the row that saw it: each row
   // keeps the first arc to each neighbour, in the order placed, and is
-  // written down over the arcs dropped before it, in the same pass (a
-  // std::remove per row and a second pass over the rows took a sixth of the
-  // 1.1-1.2 s serial snapshot of a 1.3M-vertex Mesh_3 complex;
-  // benchmark/README.md). The rows keep the order in which their arcs were
-  // placed: the Dijkstra does not need them sorted, and sorting them here
-  // (by transposing) took 35-40 ms of a million-point Delaunay mesh's 140 ms
-  // snapshot, on 2 threads. Marks per part: each part's rows in their own
+  // written down over the arcs dropped before it, in the same pass (not a
+  // std::remove per row and a second pass over the rows). The rows keep the
+  // order in which their arcs were placed: the Dijkstra does not need them
+  // sorted, and sorting them here (by transposing) would be another pass
+  // over every arc. Marks per part: each part's rows in their own
   // pass, on its own thread with `Parallel`, written down within the part;
   // then each part moves down to the end of the one before. Meshes that
   // report each edge once have no repeat, and nothing moves.
@@ -345,8 +336,8 @@ void build_edge_graph(const Graph& g, const VertexPointMap& vpm, const GeomTrait
     part_begin[part] = row[part * n / parts];
   const auto drop_repeats = [&](std::size_t part) {
     const std::size_t first_row = part * n / parts, last_row = (part + 1) * n / parts;
-    Mapped_vector<Id> seen_by;
-    assign_on_huge_pages(seen_by, n, Id(no_number));
+    Large_vector<Id> seen_by;
+    seen_by.assign(n, Id(no_number));
     std::size_t out = part_begin[part], begin = part_begin[part];
     for(std::size_t u = first_row; u < last_row; ++u) {
       // Read before the next row overwrites it; row[last_row] is the next

@@ -12,17 +12,17 @@
 // size and still act as sources, and nothing propagates *through* them, which
 // is exactly the fixed point of the per-edge law with their sizes held.
 //
-// Speed (benchmark/README.md): the priority queue is a radix heap on the bits
-// of the sizes, and the arcs of the vertex settled next are prefetched while
-// the current one is relaxed. Against a binary heap holding every vertex this
-// is 5-7x faster on a million-vertex structured cube and 2x on a million-point
-// Delaunay graph, with bit-identical results.
+// Speed: the priority queue is a radix heap on the bits of the sizes, whose
+// pushes and pops touch memory in order (a binary heap of every vertex misses
+// the cache on each of its levels), and the arcs of the vertex settled next
+// are prefetched while the current one is relaxed; results are the same bits
+// as with a binary heap.
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_EXACT_SIZE_GRADATION_H
 #define CGAL_MESH_GRADATION_INTERNAL_EXACT_SIZE_GRADATION_H
 
 #include <CGAL/Mesh_gradation/internal/Edge_graph.h>
-#include <CGAL/Mesh_gradation/internal/huge_pages.h>
+#include <CGAL/Mesh_gradation/internal/Large_vector.h>
 
 #include <CGAL/assertions.h>
 
@@ -182,9 +182,9 @@ private:
     std::uint64_t key;
     Id vertex;
   };
-  // Mapped: a bucket that grows to megabytes (the seeds of a million-vertex
-  // grading start in one or two) takes huge pages, not 4 KiB faults.
-  typedef Mapped_vector<Id> Bucket;
+  // A large vector: the seeds of a grading on a large mesh may all start in
+  // one or two buckets.
+  typedef Large_vector<Id> Bucket;
   struct Later
   {
     bool operator()(const Entry& a, const Entry& b) const { return a.key > b.key; }
