@@ -78,11 +78,10 @@ struct Triangulation_3_graph_traits_base
   // cell reports its edge ij when its address is below those of its two ring
   // neighbours, the cells across its faces that contain ij. Every ring has such
   // a local minimum; a ring of r cells has about r/3, so each edge comes about
-  // 1.6 times. Measured on a 1M-point Delaunay triangulation: finite_edges()
-  // takes 3.2 s, because its iterator turns around every edge to pick the cell
-  // that reports it; the adjacent vertices of each vertex took 1.9 s (a search
-  // of the incident cells per vertex); this scan takes 0.49 s. Lower
-  // dimensions use the adjacent vertices.
+  // 1.6 times. This is one pass over the cells, where finite_edges()'s
+  // iterator turns around every edge to pick the cell that reports it, and the
+  // adjacent vertices of each vertex need a search of its incident cells.
+  // Lower dimensions use the adjacent vertices.
   template <class EdgeFunction>
   static void for_each_edge(const Triangulation& tr, EdgeFunction&& f)
   {

@@ -81,12 +81,11 @@ enum class Row_order
 /// sorted (if asked) on several threads (the same rows; unsorted, their
 /// order may depend on the threads where the traits enumerate the edges in
 /// parts), and its vertices cut into the blocks of the parallel traversal
-/// beside the edge pass (13 ms of a 270 ms call on the million-vertex cube).
-/// Where the graph's numbering does not follow the blocks, the vertices are
-/// then numbered block after block, so that each block's data lie together
-/// (the parallel grading of rotated ellipsoids on a million-point Delaunay
-/// mesh: 24.1 -> 21.7 s); `graph_number` keeps the graph's numbers, which
-/// errors name and visitors see in order.
+/// beside the edge pass, which needs only the points. Where the graph's
+/// numbering does not follow the blocks, the vertices are then numbered block
+/// after block, so that each block's data lie together (each thread then
+/// works in its own part of every array); `graph_number` keeps the graph's
+/// numbers, which errors name and visitors see in order.
 template <class Graph, class NamedParameters, bool Parallel = false>
 struct Graph_snapshot
 {

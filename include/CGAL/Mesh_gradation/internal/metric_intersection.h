@@ -23,10 +23,9 @@
 // Over six orders of magnitude the shortfall is 9e-14. The result is finer
 // than the minimal one by at most 6e-5 along its coarsest direction at twelve
 // orders (that direction's own precision in a double matrix, eps times the
-// spread). Cost: 1 to 3 us per call, against 0.1 to 0.4 us for one pass in
-// double, which made the seed law 1.25 to 1.4 times slower on random
-// ellipsoids (benchmark/README.md); laws call it only to apply a change, never
-// to test for one. Two diagonal inputs take an exact shortcut.
+// spread). Cost: several times one pass in double (benchmark/README.md has
+// the figures), so laws call it only to apply a change, never to test for
+// one. Two diagonal inputs take an exact shortcut.
 // (Where long double is double, as with MSVC, measure 2 alone applies.)
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_METRIC_INTERSECTION_H
@@ -101,7 +100,7 @@ Matrix raise_to(const Matrix& R, const Matrix& B)
 // Veselic, 1992): relative error 4e-16 on the same tensors. In long double it
 // also has eleven more bits on randomly rotated tensors: relative error 1.6e-3
 // at 1e8 (Eigen's solver: up to 15, and 5 % negative), none negative. 2 to 4
-// sweeps of D(D-1)/2 rotations, about 0.8 us in 3D.
+// sweeps of D(D-1)/2 rotations.
 
 /// Whether Eigen's solver may get the smallest eigenvalue `smallest` of a
 /// symmetric matrix whose largest is `largest` wrong by more than about 1e-3

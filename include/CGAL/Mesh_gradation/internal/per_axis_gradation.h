@@ -11,9 +11,9 @@
 //
 // which the Dijkstra of exact_size_gradation.h finds exactly, each vertex
 // settled once. The queue order then does not matter, and d Dijkstra runs do
-// what the first-in-first-out worklist does in many passes (11 visits per
-// edge on the million-vertex cube of the seed's example 1, whose slab crosses
-// the fastest-varying vertex number). The result is the §6 oracle itself,
+// what the first-in-first-out worklist does in many passes (many visits per
+// edge where a slab of small sizes crosses the fastest-varying vertex number,
+// as in the seed's example 1 on a cube). The result is the §6 oracle itself,
 // exact to rounding: no snapping of nearly equal sizes, and only the law's
 // change tolerance (a drop of at most 1e-12, relative, is not written). The
 // worklist reaches the same field within its tolerances. The field is held as
@@ -207,17 +207,18 @@ bool some_arc_breaks_the_law(const Edge_graph<D>& graph, const GrowthRate& rate,
 
 /// Grades a diagonal field in place: on each axis, the sizes by the exact
 /// Dijkstra, from `seeds` (empty: every vertex). An axis on which no arc
-/// breaks the law is left as it is: the check is a pass over the arcs, 60 %
-/// of the Dijkstra's time on example 1's y-axis (the same size everywhere),
-/// and it stops early on the others. With `Parallel`, the other axes are
+/// breaks the law is left as it is: the check is one pass over the arcs,
+/// cheaper than a Dijkstra on an axis that needs none (example 1's y-axis,
+/// the same size everywhere), and it stops early on the others. With `Parallel`, the other axes are
 /// graded on the `blocks` of the parallel snapshot (a sequential grading does
 /// not use them):
 ///  - where the graph's own numbering follows the blocks, an axis is graded
-///    by the parallel Dijkstra (their smaller working sets: the grading alone
-///    2.6 times faster than sequential on the million-vertex cube), unless
-///    its smallest sizes lie in few blocks: such axes are graded by the
-///    sequential Dijkstra, one after the other, beside the others (on the
-///    cube, the example-1 field's z-axis: 59 ms on two threads, 55 on one);
+///    by the parallel Dijkstra (the blocks' smaller working sets stay in
+///    cache), unless its smallest sizes lie in few blocks: such axes are
+///    graded by the sequential Dijkstra, one after the other, beside the
+///    others (a front from few blocks crosses the rest one round at a time,
+///    so that more threads would not make it faster; on a cube, the
+///    example-1 field's z-axis);
 ///  - elsewhere (the snapshot renumbered the vertices block after block), the
 ///    axes are graded at the same time. When they share out evenly over the
 ///    threads (example 1's x and z on two), each takes the sequential Dijkstra
@@ -225,13 +226,10 @@ bool some_arc_breaks_the_law(const Edge_graph<D>& graph, const GrowthRate& rate,
 ///    that breaks the law at a few vertices only would leave its thread idle
 ///    beside a heavy one); otherwise each takes the parallel Dijkstra on two
 ///    halves (the blocks merged), so that one heavy axis can use two threads.
-///    On example 1 the first way grades 8 % faster (376 against 408 ms on a
-///    million-point Delaunay mesh, on two threads). The halves examine more
-///    arcs (3.18 visits per edge against 3.00 for example 1 on a
-///    million-point Delaunay mesh; 3.08 to 3.60 on a Mesh_3 elephant), and the
-///    16 blocks about twice as many (5.57): the edges of such meshes reach
-///    further across the slabs (half of a random Delaunay mesh's vertices lie
-///    on the seams of 16).
+///    The first way is preferred where it applies because the halves examine
+///    more arcs than one sequential Dijkstra, and the 16 blocks more still:
+///    the edges of such meshes reach further across the slabs (about half of
+///    a random Delaunay mesh's vertices lie on the seams of 16 slabs).
 /// Every way gives the sequential sizes bit for bit.
 /// Returns the edge visits: one per two arcs examined, so a full sequential
 /// grading visits each edge d times (once per axis, by the check or the Dijkstra).
