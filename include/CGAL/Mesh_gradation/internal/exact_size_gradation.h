@@ -35,17 +35,15 @@
 #include <limits>
 #include <vector>
 
-#if defined(_MSC_VER) && !defined(__clang__)
-#include <intrin.h>
-#endif
-
-// A hint to bring the cache line of `p` in; no effect on results. A macro, not
-// an inline function: GCC 12 -O3 judged such a wrapper free of side effects
-// and dropped some of its calls.
+// A hint to bring the cache line of `p` in; no effect on results, and nothing
+// where the compiler has no prefetch (standard C++ has none: a plain load of
+// the line would wait for it, which is what the hint avoids). A macro, not an
+// inline function: GCC 12 -O3 judged such a wrapper free of side effects and
+// dropped some of its calls.
 #if defined(__GNUC__) || defined(__clang__)
 #define CGAL_MESH_GRADATION_PREFETCH(p) __builtin_prefetch(p)
 #else
-#define CGAL_MESH_GRADATION_PREFETCH(p) ((void)0)
+#define CGAL_MESH_GRADATION_PREFETCH(p) ((void)(p))
 #endif
 
 namespace CGAL {
@@ -76,23 +74,16 @@ struct Vertex_growth_rate
 /// the same bits.
 inline double offered_size(double hu, double length, double rate) { return hu + length * rate; }
 
-/// Index of the highest set bit of x != 0, counted from 1 (1..64).
+/// Index of the highest set bit of x != 0, counted from 1 (1..64): the
+/// exponent of the double that holds the highest non-zero 32-bit half of x
+/// exactly (IEEE 754 doubles, as the queue's keys assume), read from its bits.
 inline int highest_bit(std::uint64_t x)
 {
-#if defined(__GNUC__) || defined(__clang__)
-  return 64 - __builtin_clzll(x);
-#elif defined(_MSC_VER) && defined(_M_X64)
-  unsigned long i;
-  _BitScanReverse64(&i, x);
-  return int(i) + 1;
-#else
-  int i = 0;
-  while(x != 0) {
-    x >>= 1;
-    ++i;
-  }
-  return i;
-#endif
+  const std::uint32_t high = std::uint32_t(x >> 32);
+  const double half = double(high != 0 ? high : std::uint32_t(x));
+  std::uint64_t bits;
+  std::memcpy(&bits, &half, sizeof bits);
+  return int(bits >> 52) - 1022 + (high != 0 ? 32 : 0);
 }
 
 /// The priority queue of Dijkstra on sizes: a radix heap (Ahuja, Mehlhorn,
