@@ -200,7 +200,7 @@ public:
   {
     renumbered_ = true;
     Large_vector<std::uint32_t> old_number = std::move(members_);
-    members_.resize(old_number.size()); // unwritten: filled below
+    members_.resize(old_number.size()); // filled below
     for_each_index_in_parallel(count_, [&](std::size_t b) {
       for(std::size_t v = member_begin_[b]; v < member_begin_[b + 1]; ++v) {
         members_[v] = std::uint32_t(v);
@@ -222,7 +222,7 @@ public:
     thick.member_begin_.assign(parts + 1, member_begin_[count_]);
     for(std::size_t b = count_; b-- > 0;)
       thick.member_begin_[b * parts / count_] = member_begin_[b];
-    thick.block_.resize(block_.size()); // unwritten: filled below
+    thick.block_.resize(block_.size()); // filled below
     for_each_range_in_parallel(block_.size(), [&](std::size_t begin, std::size_t end) {
       for(std::size_t v = begin; v < end; ++v)
         thick.block_[v] = static_cast<unsigned char>(std::size_t(block_[v]) * parts / count_);
