@@ -159,7 +159,7 @@ struct Graph_snapshot
     for(std::size_t k = 0; k < n; ++k)
       renumbered.row_begin[k + 1] =
         renumbered.row_begin[k] + (graph.row_begin[order[k] + 1] - graph.row_begin[order[k]]);
-    renumbered.arc_target.resize(graph.number_of_arcs()); // unwritten: filled below
+    renumbered.arc_target.resize(graph.number_of_arcs()); // filled below
     renumbered.position.resize(n);
     Large_vector<vertex_descriptor> renumbered_vertices;
     renumbered_vertices.reserve(n);
