@@ -81,12 +81,11 @@ enum class Row_order
 /// sorted (if asked) on several threads (the same rows; unsorted, their
 /// order may depend on the threads where the traits enumerate the edges in
 /// parts), and its vertices cut into the blocks of the parallel traversal
-/// beside the edge pass (13 ms of a 270 ms call on the million-vertex cube).
-/// Where the graph's numbering does not follow the blocks, the vertices are
-/// then numbered block after block, so that each block's data lie together
-/// (the parallel grading of rotated ellipsoids on a million-point Delaunay
-/// mesh: 24.1 -> 21.7 s); `graph_number` keeps the graph's numbers, which
-/// errors name and visitors see in order.
+/// beside the edge pass, which needs only the points. Where the graph's
+/// numbering does not follow the blocks, the vertices are then numbered block
+/// after block, so that each block's data lie together (each thread then
+/// works in its own part of every array); `graph_number` keeps the graph's
+/// numbers, which errors name and visitors see in order.
 template <class Graph, class NamedParameters, bool Parallel = false>
 struct Graph_snapshot
 {
@@ -97,11 +96,11 @@ struct Graph_snapshot
   static constexpr int dimension = Parameters::dimension;
 
   Edge_graph<dimension> graph;
-  Mapped_vector<vertex_descriptor> vertices;
+  Large_vector<vertex_descriptor> vertices;
   Vertex_blocks blocks; // with Parallel only
   // The number in the graph's enumeration, by number, where the snapshot
   // renumbered the vertices block after block; empty where it did not.
-  Mapped_vector<std::uint32_t> graph_number;
+  Large_vector<std::uint32_t> graph_number;
 
   Graph_snapshot(const Graph& g, const NamedParameters& np, const char* function_name,
                  Row_order order = Row_order::sorted)
@@ -116,7 +115,7 @@ struct Graph_snapshot
       else
         (void)this; // clang's -Wunused-lambda-capture in a sequential instantiation
     };
-    const auto renumber = [this]() -> const Mapped_vector<std::uint32_t>& {
+    const auto renumber = [this]() -> const Large_vector<std::uint32_t>& {
       if constexpr(Parallel)
         if(!blocks.numbering_follows_blocks())
           graph_number = blocks.renumber_block_after_block();
@@ -160,11 +159,11 @@ struct Graph_snapshot
     for(std::size_t k = 0; k < n; ++k)
       renumbered.row_begin[k + 1] =
         renumbered.row_begin[k] + (graph.row_begin[order[k] + 1] - graph.row_begin[order[k]]);
-    renumbered.arc_target.resize(graph.number_of_arcs()); // unwritten: filled below
+    renumbered.arc_target.resize(graph.number_of_arcs()); // filled below
     renumbered.position.resize(n);
-    Mapped_vector<vertex_descriptor> renumbered_vertices;
+    Large_vector<vertex_descriptor> renumbered_vertices;
     renumbered_vertices.reserve(n);
-    Mapped_vector<std::uint32_t> renumbered_graph_number(n);
+    Large_vector<std::uint32_t> renumbered_graph_number(n);
     for(std::size_t k = 0; k < n; ++k) {
       const std::size_t u = order[k];
       std::size_t a = renumbered.row_begin[k];
@@ -199,9 +198,9 @@ struct Graph_snapshot
 
   /// The vertices, by number, in the order of the graph's enumeration, where
   /// the snapshot renumbered them; empty where it did not.
-  Mapped_vector<std::uint32_t> graph_order() const
+  Large_vector<std::uint32_t> graph_order() const
   {
-    Mapped_vector<std::uint32_t> order(graph_number.size());
+    Large_vector<std::uint32_t> order(graph_number.size());
     for(std::size_t i = 0; i < order.size(); ++i)
       order[graph_number[i]] = std::uint32_t(i);
     return order;
@@ -211,7 +210,7 @@ struct Graph_snapshot
   template <class F>
   void for_each_in_graph_order(const F& f) const
   {
-    const Mapped_vector<std::uint32_t> order = graph_order();
+    const Large_vector<std::uint32_t> order = graph_order();
     for(std::size_t j = 0; j < number_of_vertices(); ++j)
       f(order.empty() ? j : std::size_t(order[j]));
   }

@@ -22,7 +22,6 @@
 #include <CGAL/Mesh_gradation/internal/common_parameters.h>
 #include <CGAL/Mesh_gradation/internal/error_messages.h>
 #include <CGAL/Mesh_gradation/internal/exact_size_gradation.h>
-#include <CGAL/Mesh_gradation/internal/huge_pages.h>
 #include <CGAL/Mesh_gradation/internal/parallel_for.h>
 #include <CGAL/Mesh_gradation/internal/parallel_gradation.h>
 #include <CGAL/Mesh_gradation/internal/per_axis_gradation.h>
@@ -134,14 +133,8 @@ public:
     std::array<double, D> first_sizes;
     bool per_axis = visit_cap() >= std::size_t(D) * m && law_grades_per_axis(kernel_, law_) && n > 0 &&
                     axes_.sizes_of(kernel_, symmetric(get(metrics_, snapshot_.vertices[0])), first_sizes);
-    if(per_axis) {
+    if(per_axis)
       axes_.resize(n);
-      // The threads below write the sizes all over their arrays at once:
-      // their pages are faulted in first, on this thread.
-      if constexpr(Parallel)
-        for(auto& sizes : axes_.size)
-          populate_pages(sizes.data(), sizes.size() * sizeof(double));
-    }
     std::atomic<std::size_t> first_invalid(none), first_not_diagonal(none);
     for_each_range<Parallel>(validate_ || per_axis ? n : 0, [&](std::size_t begin, std::size_t end) {
       for(std::size_t i = begin; i < end && i < first_invalid.load(); ++i) {
@@ -174,7 +167,7 @@ public:
         throw Invalid_input_error(std::string(function_name_) + ": more than 2^31 - 1 edges are not supported",
                                   "graph");
       snapshot_.renumber_along_hilbert_curve();
-      reserve_on_huge_pages(values_, n);
+      values_.reserve(n);
       for(std::size_t i = 0; i < n; ++i)
         values_.push_back(input_metric(i));
     }

@@ -16,7 +16,6 @@
 #include <CGAL/Mesh_gradation/internal/error_messages.h>
 #include <CGAL/Mesh_gradation/internal/exact_size_gradation.h>
 #include <CGAL/Mesh_gradation/internal/frozen_size_bounds.h>
-#include <CGAL/Mesh_gradation/internal/huge_pages.h>
 #include <CGAL/Mesh_gradation/internal/parallel_gradation.h>
 
 #include <CGAL/number_utils.h>
@@ -142,7 +141,6 @@ private:
   void read_sizes()
   {
     const std::size_t n = snapshot_.number_of_vertices();
-    reserve_on_huge_pages(h_, n);
     h_.resize(n);
     const auto bad_size = [](double x) { return !(x > 0.) || !std::isfinite(x); };
     for(std::size_t i = 0; i < n; ++i) {
