@@ -49,3 +49,13 @@ if(MESH_GRADATION_WITH_MPI)
   target_link_libraries(bench_distributed PRIVATE CGAL::Mesh_gradation MPI::MPI_CXX Boost::mpi
                                                   mesh_gradation_project_flags)
 endif()
+
+# The figures of benchmark/README.md are measured with large arrays on huge pages, the documented
+# opt-in (internal/Large_vector.h): on a machine whose page faults are slow it decides the time of
+# a first call.
+foreach(program IN ITEMS bench_size_field bench_metric_field bench_local_regrading bench_sizing_field
+                         bench_baselines bench_traversal bench_parallel bench_distributed)
+  if(TARGET ${program})
+    target_compile_definitions(${program} PRIVATE CGAL_MESH_GRADATION_USE_HUGE_PAGES)
+  endif()
+endforeach()

@@ -643,6 +643,19 @@ TEST_CASE("bad input on one process: the same error on every process, the maps u
     CHECK(on_every_process(thrown));
     CHECK(h == input);
   }
+  // A ratio that differs on one process.
+  if(p > 1) {
+    std::vector<double> h = input;
+    auto map = boost::make_iterator_property_map(h.begin(), boost::typed_identity_property_map<std::size_t>());
+    bool thrown = false;
+    try {
+      MG::grade_size_field(part.mesh, map, np.gradation_ratio(rank == last ? 1.6 : 1.5));
+    } catch(const MG::Invalid_input_error& e) {
+      thrown = e.parameter() == "gradation_ratio" && std::string(e.what()).find("differs") != std::string::npos;
+    }
+    CHECK(on_every_process(thrown));
+    CHECK(h == input);
+  }
   // Copies that differ: process 0 changes the size of a vertex it shares with process 1.
   if(p > 1) {
     std::uint64_t shared = std::uint64_t(-1);

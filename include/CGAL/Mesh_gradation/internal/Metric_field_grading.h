@@ -77,6 +77,8 @@ public:
   {}
 
   const Snapshot& snapshot() const { return snapshot_; }
+  /// gamma0, checked.
+  double gradation_ratio() const { return gamma0_; }
   const Kernel& kernel() const { return kernel_; }
   const Law& law() const { return law_; }
   const Gradation_settings& settings() const { return settings_; }

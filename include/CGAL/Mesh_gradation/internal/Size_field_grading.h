@@ -68,6 +68,8 @@ public:
   }
 
   const Snapshot& snapshot() const { return snapshot_; }
+  /// gamma0, checked.
+  double gradation_ratio() const { return gamma0_; }
   /// The sizes being graded, by vertex number.
   std::vector<double>& sizes() { return h_; }
   const std::vector<double>& sizes() const { return h_; }

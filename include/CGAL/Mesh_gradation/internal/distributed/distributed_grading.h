@@ -142,6 +142,18 @@ struct Distributed_call
     return id;
   }
 
+  /// Collective: every process must grade with the same gamma0.
+  void check_same_ratio(double gamma0, const char* function_name) const
+  {
+    double range[2] = {gamma0, -gamma0}, all[2];
+    MPI_Allreduce(range, all, 2, MPI_DOUBLE, MPI_MIN, comm);
+    if(all[0] != -all[1])
+      throw Invalid_input_error(std::string(function_name) + ": gradation_ratio differs between processes (from " +
+                                  describe_value(all[0]) + " to " + describe_value(-all[1]) +
+                                  "); every process must pass the same parameters",
+                                "gradation_ratio");
+  }
+
   /// Exchanges `value(i)` of the shared vertices with the neighbours: the
   /// values of the copies, by neighbour, in the order of `c.shared`.
   template <class T, class Value>
@@ -274,6 +286,7 @@ Gradation_report grade_sizes(const Graph& g, SizeMap sizes, const NamedParameter
     grading.emplace(g, sizes, np, function_name);
     id = call.global_ids(grading->snapshot(), function_name, by_id);
   });
+  call.check_same_ratio(grading->gradation_ratio(), function_name);
   const auto& s = grading->snapshot();
   const Vertex_copies copies = find_vertex_copies(call.comm, id, by_id);
   const std::uint64_t edges = count_distinct_edges(call.comm, s.graph, id, copies);
@@ -343,6 +356,7 @@ Gradation_report grade_metrics(const Graph& g, MetricMap metrics, const NamedPar
     grading.emplace(g, metrics, np, function_name);
     per_axis = grading->read_and_check() || grading->snapshot().number_of_vertices() == 0;
   });
+  call.check_same_ratio(grading->gradation_ratio(), function_name);
   // One path for all: the exact per-axis path only if every part is diagonal.
   per_axis = all_of_processes(call.comm, per_axis);
   std::vector<std::uint64_t> id;
