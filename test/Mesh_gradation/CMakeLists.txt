@@ -59,10 +59,12 @@ if(MESH_GRADATION_WITH_MPI)
     add_test(NAME test_distributed_${processes}
              COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${processes} ${MESH_GRADATION_MPIEXEC_FLAGS}
                      $<TARGET_FILE:test_distributed> ${MPIEXEC_POSTFLAGS})
-    # LeakSanitizer (CI's sanitizer pass): Open MPI's own allocations at start-up are never freed.
+    # LeakSanitizer (CI's sanitizer pass): Open MPI's own allocations at start-up are never freed;
+    # they are told apart by the libraries on their stacks, which the fast unwinder cannot read
+    # through Open MPI's plugins.
     # A process that failed alone would leave the others waiting: the timeout ends such a run.
     set_tests_properties(test_distributed_${processes} PROPERTIES PROCESSORS ${processes} TIMEOUT 900 ENVIRONMENT
-      "${MESH_GRADATION_MPIEXEC_ENVIRONMENT};LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_open_mpi.supp")
+      "${MESH_GRADATION_MPIEXEC_ENVIRONMENT};LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_open_mpi.supp;ASAN_OPTIONS=detect_leaks=1:fast_unwind_on_malloc=0")
   endforeach()
 endif()
 
