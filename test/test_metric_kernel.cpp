@@ -8,6 +8,7 @@
 
 #include "test_harness.h"
 #include "tensor_helpers.h"
+#include "fuzz/invariant_checks.h"
 
 #include <CGAL/Mesh_gradation/Eigen_metric_kernel.h>
 
@@ -242,6 +243,61 @@ TEST_CASE("intersection: hand case, and >= both inputs over 6 and 12 orders of m
   CHECK(!k.is_finer_somewhere(base, base, 1e-12));
   CHECK(k.is_finer_somewhere(k.decompose(metric_from<3>(Q, Eigen::Vector3d(1, 0.1 * (1 - 1e-9), 0.01))), base, 1e-12));
   CHECK(!k.is_finer_somewhere(k.decompose(metric_from<3>(Q, Eigen::Vector3d(1, 0.1 * (1 - 1e-9), 0.01))), base, 1e-8));
+}
+
+TEST_CASE("intersection: an upper bound of both inputs exactly, aspect ratios to 1e8 and scales 1e140 apart")
+{
+  // The result minus either input, formed in exact rationals, is positive
+  // semi-definite: no tolerance. Pairs of tensors of aspect ratio up to 1e6
+  // (sizes s 1e-3 to s 1e3) and 1e8, along random frames, the scales s of the
+  // two 10^k apart, k up to 140 (sizes 1e-76 to 1e76), and pairs where one
+  // input is the other up to rounding (a leader rebuilt in its own frame).
+  // Before the results were certified, about a third of the results at equal
+  // scales were short of an input (264 of 800 at aspect 1e6, 263 at 1e8), and
+  // the reduction refined a rebuilt tensor by up to 4e-9 (aspect 1e6) and
+  // 3.6e-5 (aspect 1e8) against its own unreduced sizes; now a few units of
+  // rounding (6e-15).
+  const K3 k;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  for(double aspect_orders : {6., 8.})
+    for(double apart : {0., 10., 40., 140.}) {
+      std::size_t short_of_input = 0, pairs = 0;
+      double finest = 0; // the largest relative refinement of a dominating input (its shortcut)
+      for(int t = 0; t < 400; ++t) {
+        Eigen::Matrix3d M[2];
+        for(int i = 0; i < 2; ++i) {
+          const double s = std::pow(10., i == 0 ? -apart / 2 : apart / 2 - apart * u(rng) * 0.01);
+          const double half = aspect_orders / 2;
+          const Eigen::Vector3d h(s * std::pow(10., -half), s * std::pow(10., -half + aspect_orders * u(rng)),
+                                  s * std::pow(10., half));
+          M[i] = metric_from<3>(random_rotation(rng), h);
+        }
+        if(!k.check(M[0]).empty() || !k.check(M[1]).empty())
+          continue; // not SPD in double: no valid input
+        ++pairs;
+        const Eigen::Matrix3d I = k.intersect(M[0], M[1]);
+        short_of_input += !invariant_checks::is_exactly_not_coarser(M[0], I) +
+                          !invariant_checks::is_exactly_not_coarser(M[1], I);
+        // The same tensor rebuilt from its decomposition, one size reduced by 1 %.
+        auto s = k.decompose(M[0]);
+        s.sizes[0] *= 0.99;
+        const Eigen::Matrix3d rebuilt = k.compose(s);
+        const Eigen::Matrix3d J = k.intersect(rebuilt, M[0]);
+        short_of_input += !invariant_checks::is_exactly_not_coarser(M[0], J) +
+                          !invariant_checks::is_exactly_not_coarser(rebuilt, J);
+        finest = (std::max)(finest, (J - rebuilt).norm() / rebuilt.norm());
+      }
+      std::cout << "  aspect 1e" << aspect_orders << ", scales 1e" << apart << " apart: " << pairs
+                << " valid pairs, " << short_of_input << " results short of an input; rebuilt tensors raised by up to "
+                << finest << " (relative)\n";
+      CHECK(pairs > 300);
+      CHECK(short_of_input == 0);
+      CHECK(finest < 1e-13); // a few units of rounding, not a reduction
+    }
+  // Equal inputs: the input itself.
+  const Eigen::Matrix3d X = metric_from<3>(random_rotation(rng), Eigen::Vector3d(1, 1e-3, 1e-6));
+  CHECK(k.intersect(X, X) == X);
 }
 
 TEST_CASE("log-Euclidean interpolation: the midpoint of diagonal metrics is the geometric mean")

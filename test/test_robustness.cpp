@@ -227,11 +227,11 @@ MG::Gradation_report grade(const Tensor_case<D>& c, std::vector<Eigen::Matrix<do
 }
 
 // The section 6 invariants of a default-mode run: converged, finite SPD,
-// never coarser, the law's own gamma0 bound on every edge, idempotent (bit for
-// bit), and bit-identical on a second run. Returns the graded field.
+// never coarser (exactly: M_out - M_in positive semi-definite in rationals),
+// the law's own gamma0 bound on every edge, idempotent (bit for bit), and
+// bit-identical on a second run. Returns the graded field.
 template <int D>
-std::vector<Eigen::Matrix<double, D, D> > check_invariants(const Tensor_case<D>& c, double gamma0 = 1.5,
-                                                           double coarsening_tolerance = 1e-9)
+std::vector<Eigen::Matrix<double, D, D> > check_invariants(const Tensor_case<D>& c, double gamma0 = 1.5)
 {
   typedef Eigen::Matrix<double, D, D> Metric;
   std::vector<Metric> M = c.M0;
@@ -243,7 +243,7 @@ std::vector<Eigen::Matrix<double, D, D> > check_invariants(const Tensor_case<D>&
   std::size_t not_spd = 0, coarser = 0;
   for(std::size_t i = 0; i < M.size(); ++i) {
     not_spd += !invariant_checks::is_finite_spd(M[i]);
-    coarser += !(invariant_checks::worst_coarsening(c.M0[i], M[i]) > -coarsening_tolerance);
+    coarser += !invariant_checks::is_exactly_not_coarser(c.M0[i], M[i]);
   }
   CHECK(not_spd == 0);
   CHECK(coarser == 0);
@@ -759,7 +759,7 @@ TEST_CASE("aspect ratios up to 1e8 (sizes 1e-6 to 1e2): axis-aligned and rotated
       std::cout << "  rotated by " << degrees << " degrees: the input itself is not SPD in double, skipped\n";
       continue;
     }
-    const auto M = check_invariants(c, 1.5, 1e-6);
+    const auto M = check_invariants(c, 1.5);
     // Far from the layer the small size has grown by at most L ln(gamma0) per edge.
     const auto s = K2().decompose(M[5]);
     CHECK(s.sizes.minCoeff() >= 1e-6 && s.sizes.minCoeff() <= 1e-6 + 5 * std::log(1.5) * (1 + 1e-9));
@@ -789,7 +789,74 @@ TEST_CASE("aspect ratios up to 1e8 (sizes 1e-6 to 1e2): axis-aligned and rotated
       ++invalid;
     }
   std::cout << "  3D: " << invalid << " of " << c.M0.size() << " rotated inputs not SPD in double (replaced)\n";
-  check_invariants(c, 1.5, 1e-6);
+  check_invariants(c, 1.5);
+}
+
+// Tensors of aspect ratio 1e6 (sizes s 1e-3, s 10^(-3 + 6u), s 1e3) along
+// random frames, the scale s of each vertex 10^(spread (u - 1/2)): neighbours'
+// scales up to 10^spread apart.
+std::vector<Eigen::Matrix3d> scale_jump_field(std::size_t n, unsigned seed, double spread)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Eigen::Matrix3d> M;
+  for(std::size_t i = 0; i < n; ++i) {
+    const double s = std::pow(10., spread * (u(rng) - 0.5));
+    M.push_back(metric_from<3>(random_rotation(rng), Eigen::Vector3d(s * 1e-3, s * std::pow(10., -3 + 6 * u(rng)), s * 1e3)));
+  }
+  return M;
+}
+
+TEST_CASE("gamma0 from 1.5 to 1e300 and the largest double: converged, never coarser exactly, the law's bound")
+{
+  // Every finite gamma0 > 1 is accepted; L ln(gamma0) is clamped to twice an
+  // edge's largest size, which changes no result (manual, section MGSeedLaw).
+  // A field whose sizes (1e-4 to 1e4, aspect ratios to 1e6) keep some
+  // reductions even at the largest ratio (L ln(gamma0) about 70 here). Before
+  // the intersections were certified, gamma0 >= 1e5 reached the cap on such
+  // fields, and at gamma0 >= 1e100 vertices ended coarser than their input.
+  auto c = delaunay_3(300, 40);
+  c.M0 = scale_jump_field(c.x.size(), 41, 2);
+  const double largest = std::numeric_limits<double>::max();
+  for(const double gamma0 : {1.5, 10., 1e5, 1e10, 1e20, 1e50, 1e100, 1e150, 1e200, 1e250, 1e300, largest}) {
+    std::vector<Eigen::Matrix3d> M = c.M0;
+    Run_options o;
+    o.gamma0 = gamma0;
+    const auto r = grade(c, M, o);
+    std::size_t coarser = 0;
+    for(std::size_t i = 0; i < M.size(); ++i)
+      coarser += !invariant_checks::is_exactly_not_coarser(c.M0[i], M[i]);
+    const MG::Seed_gradation_law<K3> law;
+    const std::size_t beyond = invariant_checks::law_bound_violations(law, c.x, c.edges, M, gamma0);
+    std::vector<Eigen::Matrix3d> again = M;
+    const auto r2 = grade(c, again, o);
+    std::cout << "  gamma0 " << gamma0 << ": " << double(r.edge_visits) / double(r.number_of_edges)
+              << " visits per edge, " << r.modified_vertices << " vertices changed, " << r.stalled_edges
+              << " stalled\n";
+    CHECK(r.converged && !r.visit_cap_reached && r.stalled_edges == 0);
+    CHECK(r.edge_visits < 10 * r.number_of_edges);
+    CHECK(r.modified_vertices > 0);
+    CHECK(coarser == 0);
+    CHECK(beyond == 0);
+    CHECK(r2.converged && r2.modified_vertices == 0 && same_vector(again, M));
+  }
+}
+
+TEST_CASE("neighbour scales up to 1e140 apart at aspect ratio 1e6: converged, never coarser exactly")
+{
+  // Before the intersections were certified, scales 1e10 apart left vertices
+  // coarser than their input by up to 1.3e-4 (relative, in long double) and
+  // some runs at the cap.
+  for(const double spread : {10., 40., 140.}) {
+    auto c = delaunay_3(300, 42);
+    c.M0 = scale_jump_field(c.x.size(), 43, spread);
+    std::size_t invalid = 0;
+    for(const auto& X : c.M0)
+      invalid += !K3().check(X).empty();
+    CHECK(invalid == 0);
+    check_invariants(c, 1.5);
+    check_invariants(c, 1e10);
+  }
 }
 
 TEST_CASE("literal mode, aspect ratio 1e8 (fuzzing): every result exactly SPD, read back with its sizes, a fixed point")
@@ -982,7 +1049,7 @@ TEST_CASE("zero-length edges: sizes equalize across them; no NaN, every law")
     CHECK(r.converged);
     for(std::size_t i = 0; i < X.size(); ++i) {
       CHECK(invariant_checks::is_finite_spd(X[i]));
-      CHECK(invariant_checks::worst_coarsening(c.M0[i], X[i]) > -1e-9);
+      CHECK(invariant_checks::is_exactly_not_coarser(c.M0[i], X[i]));
     }
   }
   // A 3D triangulation-like graph where a third of the vertices are duplicated points.
@@ -1132,7 +1199,7 @@ TEST_CASE("a stalled edge (found by fuzzing) ends the run at once, with converge
   CHECK(r.edge_visits < 100);
   for(int i = 0; i < 2; ++i)
     CHECK(invariant_checks::is_finite_spd(M[i]));
-  CHECK(invariant_checks::worst_coarsening(B, M[1]) > -1e-6);
+  CHECK(invariant_checks::is_exactly_not_coarser(B, M[1]));
   // Run again from the result: the same stall, nothing changes.
   std::vector<Eigen::Matrix2d> again = M;
   const auto r2 = MG::grade_metric_field(

@@ -7,7 +7,7 @@
 //  - the result is finite, SPD (decided exactly) and read back by the kernel
 //    with finite positive sizes (both modes);
 //  - default mode: converged, or honestly not (stalled edges, the cap), never coarser
-//    (M_out - M_in PSD, relative, to 1e-7 + 1e3 eps cond(M_in)), and when
+//    (M_out - M_in positive semi-definite, decided exactly: no tolerance), and when
 //    converged the law's own gamma0 bound (the law applied to the result changes
 //    nothing; in 2D also ln gamma along the paired directions <= ln gamma0,
 //    to 1e-9 of the sizes);
@@ -15,8 +15,11 @@
 // A violation prints the case and aborts (libFuzzer records it as a crash).
 //
 // Input layout: byte 0 = flags (bit 0: 3D, bit 1: literal mode, bit 2: raw
-// tensors from IEEE doubles, bit 3: isotropic second end); byte 1: gamma0 =
-// 1 + 10^(-8 + 9 b / 255); then per end either (raw) d(d+1)/2 doubles, or
+// tensors from IEEE doubles, bit 3: isotropic second end, bit 4: huge ratios,
+// bit 5: a scale jump); byte 1: gamma0 = 1 + 10^(-8 + 9 b / 255), with bit 4
+// 1 + 10^(-8 + 308 b / 255) (up to 1e300); with bit 5 a 16-bit word u: the
+// second end's sizes are multiplied by 10^(140 (u / 65535 - 1/2)) (scales up
+// to 1e140 apart); then per end either (raw) d(d+1)/2 doubles, or
 // (built) d sizes 10^(-6 + 8 u / 65535) and d(d-1)/2 angles from 16-bit
 // words; then d 16-bit words for the edge vector (-1 .. 1, scaled by 10^(k-4)
 // with k from the last byte: zero-length edges included).
@@ -115,9 +118,12 @@ void run(Reader& in, std::uint8_t flags)
   typedef Eigen::Matrix<double, D, D> Metric;
   typedef Eigen::Matrix<double, D, 1> Vector;
   typedef std::conditional_t<D == 2, K::Point_2, K::Point_3> Point;
-  const bool literal = flags & 2, raw = flags & 4, iso = flags & 8;
-  const double gamma0 = 1 + std::pow(10., -8 + 9 * in.byte() / 255.);
+  const bool literal = flags & 2, raw = flags & 4, iso = flags & 8, huge_ratio = flags & 16, jump = flags & 32;
+  const double gamma0 = 1 + std::pow(10., -8 + (huge_ratio ? 308 : 9) * in.byte() / 255.);
+  const double scale = jump ? std::pow(10., 140 * (in.unit() - 0.5)) : 1.;
   std::vector<Metric> M0{tensor<D>(in, raw, false), tensor<D>(in, raw, iso)};
+  if(jump && !raw) // the sizes times `scale`: the metric divided by its square
+    M0[1] /= scale * scale;
   Vector x;
   for(int i = 0; i < D; ++i)
     x[i] = (int(in.word()) - 32768) / 32768.; // 0x8000: exactly 0
@@ -174,27 +180,16 @@ void run(Reader& in, std::uint8_t flags)
   // result must still be finite, SPD and never coarser.
   if(!r.converged && r.stalled_edges == 0 && r.edge_visits < MG_FUZZ_MAXIMUM_EDGE_VISITS)
     fail("converged == false before the cap without a stalled edge");
-  // Never coarser, to 1e-7 or to what the measurement itself can resolve in
-  // double for an ill-conditioned input (eps times its condition number).
+  // Never coarser, exactly: M_out - M_in positive semi-definite in exact
+  // rationals. (Before the results were certified, the check allowed 1e-7 +
+  // 1e3 eps cond(M_in), relative, and inputs of aspect ratio 1e8 needed it.)
   for(int i = 0; i < 2; ++i) {
     const Metric in_i = (M0[i] + M0[i].transpose()) / 2;
-    // cond(M_in) in long double: Eigen's double solver can give an SPD input of
-    // aspect ratio 1e8 a negative smallest eigenvalue, and the tolerance a
-    // negative sign (regression_condition_in_double).
-    typedef Eigen::Matrix<long double, D, D> Wide;
-    const auto ev = Eigen::SelfAdjointEigenSolver<Wide>(in_i.template cast<long double>(), Eigen::EigenvaluesOnly).eigenvalues();
-    const double condition = ev[0] > 0 ? double(ev[D - 1] / ev[0]) : std::numeric_limits<double>::infinity();
-    const double tolerance = 1e-7 + 1e3 * 2.2e-16 * condition;
-    // An input whose smallest eigenvalue even long double cannot tell from 0
-    // (regression_unresolved_condition: eigenvalues 2 and 2.3e-120) gives no
-    // bound, and the measure itself overflows to NaN: nothing can be checked.
-    if(std::isinf(tolerance))
-      continue;
-    const double worst = invariant_checks::worst_coarsening(in_i, M[i]);
-    if(!(worst > -tolerance)) {
-      std::cerr << "worst coarsening " << worst << " (tolerance " << tolerance << ") at end " << i
-                << ", gamma0 - 1 = " << gamma0 - 1 << ", edge " << x.transpose() << "\nM0[0] =\n" << M0[0]
-                << "\nM0[1] =\n" << M0[1] << "\nM[0] =\n" << M[0] << "\nM[1] =\n" << M[1] << "\n";
+    if(!invariant_checks::is_exactly_not_coarser(in_i, M[i])) {
+      std::cerr << "coarser than the input at end " << i << " (relative measure in long double: "
+                << invariant_checks::worst_coarsening(in_i, M[i]) << "), gamma0 - 1 = " << gamma0 - 1 << ", edge "
+                << x.transpose() << "\nM0[0] =\n" << M0[0] << "\nM0[1] =\n" << M0[1] << "\nM[0] =\n" << M[0]
+                << "\nM[1] =\n" << M[1] << "\n";
       fail("coarser than the input");
     }
   }

@@ -4,7 +4,7 @@
 // The invariants of a graded tensor field (the manual, section MGInvariants), as functions
 // shared by test/test_robustness.cpp and the libFuzzer targets of test/fuzz/:
 // finite and SPD (decided exactly), never coarser (M_out - M_in positive semi-definite,
-// relative), and the law's own gamma0 bound: on every edge the law, applied to
+// decided exactly; and the same relative measure in long double), and the law's own gamma0 bound: on every edge the law, applied to
 // the final tensors, changes nothing (for the seed law: along each pair of
 // matched principal directions the sizes differ by at most L ln(gamma0), up to
 // the change tolerance). In 2D the seed law's measure is also computed
@@ -52,6 +52,35 @@ bool is_finite_spd(const Metric& M)
     for(int i = k + 1; i < D; ++i)
       for(int j = k + 1; j < D; ++j)
         a[i][j] -= a[i][k] * a[k][j] / a[k][k];
+  }
+  return true;
+}
+
+/// Whether M_out is nowhere coarser than M_in, decided exactly on the stored
+/// entries: M_out - M_in, formed in exact rationals, is positive
+/// semi-definite (every principal minor >= 0). The package promises this in
+/// the default mode, with no tolerance (the manual, section MGInvariants).
+template <class Metric>
+bool is_exactly_not_coarser(const Metric& in, const Metric& out)
+{
+  constexpr int D = Metric::RowsAtCompileTime;
+  typedef CGAL::Exact_rational Q;
+  Q d[D][D];
+  for(int i = 0; i < D; ++i)
+    for(int j = 0; j < D; ++j)
+      d[i][j] = Q(out(i, j)) - Q(in(i, j));
+  for(int i = 0; i < D; ++i)
+    if(d[i][i] < 0)
+      return false;
+  for(int i = 0; i < D; ++i)
+    for(int j = i + 1; j < D; ++j)
+      if(d[i][i] * d[j][j] - d[i][j] * d[j][i] < 0)
+        return false;
+  if constexpr(D == 3) {
+    const Q det = d[0][0] * (d[1][1] * d[2][2] - d[1][2] * d[2][1]) - d[0][1] * (d[1][0] * d[2][2] - d[1][2] * d[2][0]) +
+                  d[0][2] * (d[1][0] * d[2][1] - d[1][1] * d[2][0]);
+    if(det < 0)
+      return false;
   }
   return true;
 }

@@ -33,9 +33,11 @@ it and does not check it.
   vertex is a source that no edge can modify.
 - <i>Never coarser.</i> When `settings.never_coarser` is `true`, every metric
   the law reports must be at least as fine as the end's current metric along
-  every direction (\f$ M_{new} \succeq M_{old} \f$ in the Loewner order,
-  to rounding). This is the law's duty: the traversal does not intersect
-  anything.
+  every direction (\f$ M_{new} \succeq M_{old} \f$ in the Loewner order; the
+  package's laws make it exact on the stored numbers by intersecting with the
+  old metric, `MetricKernel::intersect()`). This is the law's duty: the
+  traversal does not intersect anything. It refuses a change that would return
+  a vertex to a metric it held before (user manual, section \ref MGTraversal).
 - <i>Determinism.</i> The result is a function of the arguments only: no
   state carried from one call to the next, no randomness, no dependence on
   addresses. The traversal's guarantee that the same input gives the same

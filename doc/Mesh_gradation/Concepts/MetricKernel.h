@@ -242,9 +242,11 @@ public:
   bound; in general no least one exists (equivalently: the unit ball of
   \f$ C \f$ is a maximal ellipsoid inside both unit balls, and no largest
   one exists). It can be finer than both inputs in some directions. It must be
-  conservative in floating point too: the Eigen model stays within a relative
-  \f$ 10^{-7} \f$ of both inputs along every direction for eigenvalues spread
-  over 12 orders of magnitude (two passes in `long double` and a rounding margin).
+  conservative in floating point too: the Eigen model's result, for `double` and
+  `float`, is certified above both inputs on the stored numbers (\f$ C - A \f$ and
+  \f$ C - B \f$, formed exactly, are positive semi-definite), whatever their
+  spreads and scales; the seed law's never-coarser guarantee rests on it
+  (user manual, section \ref MGDeviations).
   */
   Metric intersect(const Metric& A, const Metric& B) const;
 

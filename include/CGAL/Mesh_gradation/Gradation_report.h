@@ -21,12 +21,19 @@ struct Gradation_report
   /// `true` when the cap on edge visits (`maximum_edge_visits`) stopped the run
   /// before it converged; the partial result is written all the same.
   bool visit_cap_reached = false;
-  /// Tensor laws: the number of edges on which the law asked for a change that
-  /// left both tensors as they were, bit for bit (rounding, with extreme
-  /// anisotropy, can keep the never-coarser intersection from making it). Such
-  /// an edge is not visited again unless an end changes; it may stay beyond
-  /// the bound. Always 0 for `grade_size_field()`.
+  /// Tensor laws: the number of edges set aside, on which the law asked for a
+  /// change that left both tensors as they were, bit for bit (rounding, with
+  /// extreme anisotropy, can keep the never-coarser intersection from making
+  /// it), or that `cycling_edges` counts. Such an edge is not visited again
+  /// unless an end changes; it may stay beyond the bound. Always 0 for
+  /// `grade_size_field()`.
   std::size_t stalled_edges = 0;
+  /// Of the stalled edges, those set aside because the change they asked for
+  /// would have returned a vertex to a tensor it held before (the changes of
+  /// several edges undoing each other, as the literal law can: user manual,
+  /// section \ref MGTraversal); such a change is not made. Always 0 for
+  /// `grade_size_field()`.
+  std::size_t cycling_edges = 0;
   /// Number of edge examinations. For `grade_size_field()` each edge is examined
   /// once from each end (two per edge); for tensors, once per queue visit, and
   /// for a diagonal field graded axis by axis once per axis (user manual,

@@ -64,8 +64,10 @@ public:
   unsigned operator()(const EdgeView& edge, const VertexView& p, const VertexView& q, Metric& new_p,
                       Metric& new_q, const Gradation_settings& settings) const
   {
-    const FT growth = edge.length * edge.log_ratio, ctol = FT(settings.change_tolerance);
+    const FT ctol = FT(settings.change_tolerance);
     const FT hp = p.cache, hq = q.cache;
+    // Clamped as the seed law's growth: beyond the edge's sizes it reduces nothing.
+    const FT growth = (std::min)(edge.length * edge.log_ratio, 2 * (std::max)(hp, hq));
     if(hp - (hq + growth) > ctol * hp && !p.frozen) {
       new_p = k_.isotropic(hq + growth);
       return first_end_changed;

@@ -21,6 +21,7 @@
 
 #include <CGAL/Mesh_gradation/Edge_law_interface.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -114,7 +115,13 @@ public:
   unsigned operator()(const EdgeView& edge, const VertexView& p, const VertexView& q, Metric& new_p,
                       Metric& new_q, const Gradation_settings& settings) const
   {
-    const FT L = edge.length, beta = edge.log_ratio, ctol = FT(settings.change_tolerance);
+    const FT L = edge.length, ctol = FT(settings.change_tolerance);
+    // In physical space every size grows by L beta: clamped, as the seed
+    // law's growth, to twice the edge's largest size, beyond which a spanned
+    // tensor is coarser than both ends and changes nothing. (The other laws
+    // grow sizes by factors and are not clamped.)
+    const FT beta = t_ == 1 && L > 0 ? (std::min)(edge.log_ratio, 2 * (std::max)(p.cache.sizes[0], q.cache.sizes[0]) / L)
+                                     : edge.log_ratio;
     unsigned changed = no_change;
     if(!q.frozen) {
       const Vertex_cache p_at_q = span(p.cache, edge.vector, L, beta);

@@ -11,6 +11,7 @@
 #include <CGAL/Mesh_gradation/Edge_law_interface.h>
 #include <CGAL/Mesh_gradation/Eigen_metric_kernel.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace CGAL {
@@ -76,19 +77,27 @@ public:
   unsigned operator()(const EdgeView& edge, const VertexView& p, const VertexView& q,
                       Metric& new_p, Metric& new_q, const Gradation_settings& settings) const
   {
-    const FT growth = edge.length * edge.log_ratio;
     const FT ctol = FT(settings.change_tolerance);
     const Vertex_cache& sp = p.cache;
     const Vertex_cache& sq = q.cache;
+    // L ln(gamma0), clamped to twice the edge's largest size: a size is only
+    // ever reduced to another size of the edge plus the growth, so a growth
+    // beyond every size of the edge reduces nothing, clamped or not (huge
+    // ratios, up to the largest finite double, give the same result as this).
+    const FT growth = (std::min)(edge.length * edge.log_ratio, 2 * (std::max)(sp.sizes[0], sq.sizes[0]));
 
     // 1. Both isotropic: the scalar law.
     if(sp.shape == Shape_class::isotropic && sq.shape == Shape_class::isotropic) {
       FT hp = sp.sizes[0], hq = sq.sizes[0];
       unsigned changed = reduce(hp, hq, growth, ctol, p.frozen, q.frozen);
+      // By default certified above the old tensor, as every change (step 7).
+      const auto rebuilt = [&](FT h, const Metric& old) {
+        return settings.never_coarser ? k_.intersect(k_.isotropic(h), old) : k_.isotropic(h);
+      };
       if(changed & first_end_changed)
-        new_p = k_.isotropic(hp);
+        new_p = rebuilt(hp, p.metric);
       if(changed & second_end_changed)
-        new_q = k_.isotropic(hq);
+        new_q = rebuilt(hq, q.metric);
       return changed;
     }
 
@@ -188,8 +197,13 @@ public:
     // default intersected with its previous value so that it is never coarser.
     Metric& new_leader = p_leads ? new_p : new_q;
     Metric& new_follower = p_leads ? new_q : new_p;
-    if(leader_changed)
-      new_leader = k_.compose(L, hl);
+    if(leader_changed) {
+      // The leader keeps its frame and its sizes only shrink, but the
+      // rebuilt tensor is the old one only up to rounding along the sizes
+      // that did not change: by default it is intersected with the old one,
+      // which certifies it above it (a few units of rounding added).
+      new_leader = settings.never_coarser ? k_.intersect(k_.compose(L, hl), leader.metric) : k_.compose(L, hl);
+    }
     if(follower_changed) {
       new_follower = settings.never_coarser ? k_.intersect(F, hf, follower.metric) : k_.compose(F, hf);
     }

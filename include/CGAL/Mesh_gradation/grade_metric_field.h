@@ -400,6 +400,7 @@ Gradation_report grade_metric_field(const Graph& g, MetricMap metrics,
   report.converged = run.converged;
   report.visit_cap_reached = run.capped;
   report.stalled_edges = run.stalled_edges;
+  report.cycling_edges = run.cycling_edges;
   report.edge_visits = run.edge_visits;
   report.number_of_vertices = n;
   report.number_of_edges = m;

@@ -32,10 +32,19 @@
 #ifndef CGAL_MESH_GRADATION_INTERNAL_METRIC_INTERSECTION_H
 #define CGAL_MESH_GRADATION_INTERNAL_METRIC_INTERSECTION_H
 
+#include <CGAL/Exact_rational.h>
+#include <CGAL/FPU.h>
+#include <CGAL/Interval_nt.h>
+#ifdef CGAL_USE_GMP
+#include <CGAL/Mpzf.h>
+#endif
+
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <type_traits>
 
@@ -191,8 +200,157 @@ Metric positive_definite_composition(const Frame& E, const Vector& lambda, Metri
   return M;
 }
 
-/// A minimal upper bound of A and B in the Loewner order, conservative in
-/// floating point (see the file comment).
+// ---------------------------------------------------------------- exact upper bounds
+//
+// "Never coarser" is decided on the stored numbers: C >= B means that the
+// matrix C - B, formed exactly from the two double matrices, is positive
+// semi-definite. Rounding anywhere in the tensor algebra (the eigensolver, the
+// reduction, the composition) moves C by about eps times its largest
+// eigenvalue, which along the weak directions of a tensor of aspect ratio r is
+// eps r^2 relative: 2e-4 at r = 1e6, and whole orders of magnitude where the
+// two tensors' scales differ by 1e10 (measured: up to 1.85e-6 relative short of
+// B, 0.04 at gamma0 = 1e300 with aspect ratios of 1e8). No tolerance stated
+// in terms of the inputs holds everywhere, so the result is certified
+// instead: C - B is tested exactly, and while the test fails C's diagonal is
+// raised by a margin that doubles (it starts at 4 eps sum_j |C_ij|, what
+// covers the rounding of C's own entries). Where C ends, C - B is positive
+// definite exactly, or C == B.
+//
+// The test: the leading principal minors of C - B are > 0 (Sylvester). They
+// are computed in interval arithmetic first, and only where an interval holds
+// 0 in exact rationals (nearly singular differences: a C that equals B along
+// some direction up to the margin).
+
+/// Whether FT's values convert exactly to CGAL::Exact_rational (the certified
+/// bounds need it; for other number types they keep the first margin only).
+template <class FT>
+constexpr bool has_exact_differences()
+{
+  return std::is_same<FT, double>::value || std::is_same<FT, float>::value;
+}
+
+/// The sign of the leading principal minors of the symmetric D (lower
+/// triangle read): 1 if all > 0, -1 if one is <= 0, 0 if undecided (NT
+/// intervals that hold 0).
+template <class NT, int Dimension>
+int leading_minors_sign(const NT (&d)[3][3])
+{
+  const auto decided = [](const NT& x) -> int { // 1: > 0, -1: <= 0, 0: undecided
+    if(CGAL::certainly(x > 0))
+      return 1;
+    if(CGAL::certainly(x <= 0))
+      return -1;
+    return 0;
+  };
+  int result = 1;
+  const NT m1 = d[0][0];
+  const NT m2 = d[0][0] * d[1][1] - d[1][0] * d[1][0];
+  NT minors[3] = {m1, m2, m2};
+  if constexpr(Dimension == 3)
+    minors[2] = d[0][0] * (d[1][1] * d[2][2] - d[2][1] * d[2][1]) - d[1][0] * (d[1][0] * d[2][2] - d[2][1] * d[2][0]) +
+                d[2][0] * (d[1][0] * d[2][1] - d[1][1] * d[2][0]);
+  for(int k = 0; k < Dimension; ++k) {
+    const int s = decided(minors[k]);
+    if(s < 0)
+      return -1;
+    if(s == 0)
+      result = 0;
+  }
+  return result;
+}
+
+/// Whether C - B, formed exactly from the stored entries, is positive definite.
+template <class Metric>
+bool difference_is_positive_definite(const Metric& C, const Metric& B)
+{
+  constexpr int D = Metric::RowsAtCompileTime;
+  {
+    typedef CGAL::Interval_nt<false> I;
+    CGAL::Protect_FPU_rounding<true> rounding_toward_infinity;
+    I d[3][3];
+    for(int i = 0; i < D; ++i)
+      for(int j = 0; j <= i; ++j)
+        d[i][j] = I(double(C(i, j))) - I(double(B(i, j)));
+    const int s = leading_minors_sign<I, D>(d);
+    if(s != 0)
+      return s > 0;
+  }
+  // Sums and products of doubles only: Mpzf (no normalisation by gcd) where
+  // GMP has it, else rationals.
+#ifdef CGAL_HAS_MPZF
+  typedef CGAL::Mpzf Q;
+#else
+  typedef CGAL::Exact_rational Q;
+#endif
+  Q d[3][3];
+  for(int i = 0; i < D; ++i)
+    for(int j = 0; j <= i; ++j)
+      d[i][j] = Q(double(C(i, j))) - Q(double(B(i, j)));
+  return leading_minors_sign<Q, D>(d) > 0;
+}
+
+/// Whether C >= B exactly on the stored entries, as far as the test decides:
+/// C == B, or C - B positive definite.
+template <class Metric>
+bool is_certified_above(const Metric& C, const Metric& B)
+{
+  return C == B || difference_is_positive_definite(C, B);
+}
+
+/// Writes to `raised` C with its diagonal raised by the smallest of the margins
+/// 4 eps sum_j |C_ij| times 2^k, k < attempts (k = -1: C itself), that makes it
+/// certified above each of `below`; returns false if none does.
+template <class Metric, std::size_t N>
+bool raise_above(const Metric& C, const std::array<const Metric*, N>& below, int attempts, Metric& raised)
+{
+  typedef typename Metric::Scalar FT;
+  constexpr int D = Metric::RowsAtCompileTime;
+  const auto certified = [&below](const Metric& X) {
+    for(const Metric* B : below)
+      if(!is_certified_above(X, *B))
+        return false;
+    return true;
+  };
+  if(certified(C)) {
+    raised = C;
+    return true;
+  }
+  Eigen::Matrix<FT, D, 1> margin = 4 * std::numeric_limits<FT>::epsilon() * C.cwiseAbs().rowwise().sum();
+  for(int attempt = 0; attempt < attempts; ++attempt, margin *= 2) {
+    raised = C;
+    for(int i = 0; i < D; ++i)
+      raised(i, i) += margin[i];
+    if(certified(raised))
+      return true;
+  }
+  return false;
+}
+
+/// C, its diagonal raised until it is certified above each of `below` (a C
+/// short of them by rounding gains a few units of its last place; see above).
+/// For number types without exact differences, C unchanged.
+template <class Metric, std::size_t N>
+Metric raised_above(const Metric& C, const std::array<const Metric*, N>& below)
+{
+  if constexpr(has_exact_differences<typename Metric::Scalar>()) {
+    Metric raised;
+    // 2^60 times the first margin exceeds C itself.
+    if(raise_above(C, below, 60, raised))
+      return raised;
+    // Not reached by any input met so far (C short of a bound by far more
+    // than rounding): the sum of C and the bounds, raised.
+    Metric sum = C;
+    for(const Metric* B : below)
+      sum += *B;
+    return raised_above(sum, below);
+  } else {
+    return C;
+  }
+}
+
+/// An upper bound of A and B in the Loewner order, exactly on the stored
+/// entries (for double and float), and a minimal one up to the margins (see
+/// the file comment).
 template <class Metric>
 Metric conservative_intersection(const Metric& A, const Metric& B)
 {
@@ -201,6 +359,27 @@ Metric conservative_intersection(const Metric& A, const Metric& B)
   // the intersection is exact, entry by entry, at no cost.
   if(A.isDiagonal(FT(0)) && B.isDiagonal(FT(0)))
     return Metric(A.diagonal().cwiseMax(B.diagonal()).asDiagonal());
+  if constexpr(has_exact_differences<FT>()) {
+    // One input above the other, or above it up to rounding (a leader whose
+    // sizes only shrank, against its previous tensor): that one, raised by
+    // at most 4 margins, is a minimal upper bound; no reduction needed.
+    if(is_certified_above(A, B))
+      return A;
+    if(is_certified_above(B, A))
+      return B;
+    const auto with_margin = [](Metric X) {
+      const auto row_sums = X.cwiseAbs().rowwise().sum();
+      for(int i = 0; i < Metric::RowsAtCompileTime; ++i)
+        X(i, i) += 16 * std::numeric_limits<FT>::epsilon() * row_sums[i];
+      return X;
+    };
+    const Metric raised_A = with_margin(A);
+    if(is_certified_above(raised_A, B))
+      return raised_A;
+    const Metric raised_B = with_margin(B);
+    if(is_certified_above(raised_B, A))
+      return raised_B;
+  }
   typedef Intersection_number_type<FT> T;
   typedef Eigen::Matrix<T, Metric::RowsAtCompileTime, Metric::ColsAtCompileTime> Wide;
   const Wide a = A.template cast<T>(), b = B.template cast<T>();
@@ -209,7 +388,7 @@ Metric conservative_intersection(const Metric& A, const Metric& B)
   const auto row_sums = result.cwiseAbs().rowwise().sum();
   for(int i = 0; i < Metric::RowsAtCompileTime; ++i)
     result(i, i) += 4 * std::numeric_limits<FT>::epsilon() * row_sums[i];
-  return result;
+  return raised_above(result, std::array<const Metric*, 2>{&A, &B});
 }
 
 } // namespace internal

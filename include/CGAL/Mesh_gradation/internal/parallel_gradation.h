@@ -181,6 +181,9 @@ Traversal_result run_sweep_traversal_in_parallel(const Traversal_input<Law, Dime
                              [&](std::size_t s) { orders[s] = Sweep_orders<Dimension>(all, vertices_of(s)); });
 
   Traversal_state<Law, true> state(n, edges.name_bound());
+  if(!input.settings.never_coarser)
+    state.start_history(); // before the threads: their scopes share it
+
   // The phase that last changed each vertex (0: the input; -1 for the
   // vertices a local regrading need not look at), and that last ran each scope.
   std::vector<int> stamp(n, changed.empty() ? 0 : -1);
@@ -208,7 +211,7 @@ Traversal_result run_sweep_traversal_in_parallel(const Traversal_input<Law, Dime
     return scope_changed;
   };
   result.capped = run_rounds(blocks, maximum_visits, result.edge_visits, run_scope, on_progress);
-  result.stalled_edges = state.flags.number_of_stalled();
+  state.count_stalled(result.stalled_edges, result.cycling_edges);
   result.converged = !result.capped && result.stalled_edges == 0;
   return result;
 }

@@ -21,6 +21,17 @@
 // function of the points, the edges and the field, bit for bit. Within a
 // vertex, its edges come by the other end's number. The law is always called
 // with the edge's smaller number first.
+//
+// Runs that cannot progress stop early. A visit whose result leaves both ends
+// as they were, bit for bit, sets its edge aside (stalled). A change that
+// would return a vertex to a tensor it held before one of its last four
+// changes is refused, and an edge whose changes are all refused is set aside
+// too (cycling): the changes of several edges can undo each other (the
+// literal law turns a follower back and forth). In the default mode the
+// package's laws only make a tensor finer, exactly (metric_intersection.h),
+// so a tensor never returns; the history is then kept only once a
+// sequential run has made 16 visits per edge (for laws that are not
+// monotone), and from the start in the literal mode.
 
 #ifndef CGAL_MESH_GRADATION_INTERNAL_SWEEP_TRAVERSAL_H
 #define CGAL_MESH_GRADATION_INTERNAL_SWEEP_TRAVERSAL_H
@@ -37,6 +48,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -51,6 +63,76 @@ struct Traversal_result
   bool capped = false; // the cap on visits stopped the run
   std::size_t edge_visits = 0;
   std::size_t stalled_edges = 0;
+  std::size_t cycling_edges = 0; // of the stalled edges, those set aside for a refused return
+};
+
+/// The last few tensors each vertex held before its changes, as hashes of
+/// their bytes, to refuse a change that returns a vertex to one of them.
+/// Empty until `start()`.
+class Return_history
+{
+public:
+  static constexpr int depth = 4;
+
+  bool started() const { return !seen_.empty(); }
+  void start(std::size_t number_of_vertices, std::size_t name_bound)
+  {
+    seen_.assign(number_of_vertices, std::array<std::uint32_t, depth>{});
+    cycling_.assign(name_bound, 0);
+  }
+
+  /// A 32-bit hash of the bytes of a D x D value's entries, never 0 (0 marks
+  /// an empty slot).
+  template <int D, class Metric>
+  static std::uint32_t hash(const Metric& value)
+  {
+    std::uint64_t h = 1469598103934665603ull; // FNV-1a
+    for(int i = 0; i < D; ++i)
+      for(int j = 0; j < D; ++j) {
+        const auto entry = value(i, j);
+        unsigned char bytes[sizeof(entry)];
+        std::memcpy(bytes, &entry, sizeof(entry));
+        for(const unsigned char b : bytes)
+          h = (h ^ b) * 1099511628211ull;
+      }
+    const std::uint32_t folded = std::uint32_t(h ^ (h >> 32));
+    return folded == 0 ? 1u : folded;
+  }
+  /// Whether `value` is among the tensors v held before its recorded changes.
+  bool held_before(std::uint32_t v, std::uint32_t value_hash) const
+  {
+    for(const std::uint32_t h : seen_[v])
+      if(h == value_hash)
+        return true;
+    return false;
+  }
+  /// Records that v leaves the tensor of hash `old_hash`.
+  void leave(std::uint32_t v, std::uint32_t old_hash)
+  {
+    std::array<std::uint32_t, depth>& s = seen_[v];
+    for(int i = depth - 1; i > 0; --i)
+      s[std::size_t(i)] = s[std::size_t(i - 1)];
+    s[0] = old_hash;
+  }
+  /// Marks the stalled edge of name e as set aside for a refused return,
+  /// until it is flagged again (clear_cycling() on both its arcs).
+  void mark_cycling(std::uint32_t e) { cycling_[e] = 1; }
+  void clear_cycling(std::uint32_t a)
+  {
+    if(!cycling_.empty())
+      cycling_[a] = 0;
+  }
+  std::size_t number_of_cycling() const
+  {
+    std::size_t count = 0;
+    for(const unsigned char c : cycling_)
+      count += c;
+    return count;
+  }
+
+private:
+  std::vector<std::array<std::uint32_t, depth> > seen_;
+  std::vector<unsigned char> cycling_; // per edge name: set aside for a refused return
 };
 
 /// What the traversal reads, and the values it grades in place.
@@ -77,10 +159,21 @@ struct Traversal_state
   // these only, so that a pass over a nearly settled mesh costs little.
   std::vector<unsigned char> maybe_dirty;
   Edge_flags<Concurrent> flags; // dirty per arc (both arcs of an edge), stalled per edge name
+  Return_history history;       // started by the literal mode, or by a long run
+  std::size_t name_bound;
 
-  Traversal_state(std::size_t n, std::size_t name_bound)
-    : cache(n), cached(n, 0), maybe_dirty(n, 0), flags(name_bound)
+  Traversal_state(std::size_t n, std::size_t name_bound_)
+    : cache(n), cached(n, 0), maybe_dirty(n, 0), flags(name_bound_), name_bound(name_bound_)
   {}
+
+  void start_history() { history.start(cache.size(), name_bound); }
+
+  /// The stalled edges, and those of them set aside for a refused return.
+  void count_stalled(std::size_t& stalled, std::size_t& cycling) const
+  {
+    stalled = flags.number_of_stalled();
+    cycling = stalled > 0 ? history.number_of_cycling() : 0;
+  }
 };
 
 /// The orders of the passes: for each direction d, the vertices sorted by
@@ -171,8 +264,10 @@ std::size_t flag_edges_of(std::uint32_t x, const Edge_graph<Dimension>& g, const
     const std::uint32_t y = g.arc_target[a];
     if(in_scope(x, y) && !state.flags.queued(std::uint32_t(a))) { // scope first: other threads own the other edges
       const std::uint32_t reverse = edges.reverse_arc(x, a);
-      state.flags.queue(std::uint32_t(a));
+      state.flags.queue(std::uint32_t(a)); // which also forgets that the edge stalled
       state.flags.queue(reverse);
+      state.history.clear_cycling(std::uint32_t(a));
+      state.history.clear_cycling(reverse);
       state.maybe_dirty[y] = 1;
       ++flagged;
     }
@@ -216,6 +311,8 @@ bool run_sweeps(const Traversal_input<Law, Dimension, GrowthRate>& input, Traver
     return cache[v];
   };
   const auto changed = [&](std::uint32_t v, const Metric& value) {
+    if(state.history.started())
+      state.history.leave(v, Return_history::hash<Dimension>(values[v]));
     values[v] = value;
     cache[v] = law.make_cache(values[v], settings);
     dirty += flag_edges_of(v, g, edges, state, in_scope);
@@ -256,8 +353,24 @@ bool run_sweeps(const Traversal_input<Law, Dimension, GrowthRate>& input, Traver
       outcome &= ~first_end_changed;
     if((outcome & second_end_changed) && new_q == values[q])
       outcome &= ~second_end_changed;
-    if(asked != no_change && outcome == no_change)
+    // A change back to a tensor the end held before is refused (see the top
+    // of this file).
+    bool refused = false;
+    if(state.history.started()) {
+      if((outcome & first_end_changed) && state.history.held_before(p, Return_history::hash<Dimension>(new_p))) {
+        outcome &= ~first_end_changed;
+        refused = true;
+      }
+      if((outcome & second_end_changed) && state.history.held_before(q, Return_history::hash<Dimension>(new_q))) {
+        outcome &= ~second_end_changed;
+        refused = true;
+      }
+    }
+    if(asked != no_change && outcome == no_change) {
       state.flags.stall(e);
+      if(refused)
+        state.history.mark_cycling(e);
+    }
     if(outcome & first_end_changed)
       changed(p, new_p);
     if(outcome & second_end_changed)
@@ -268,6 +381,9 @@ bool run_sweeps(const Traversal_input<Law, Dimension, GrowthRate>& input, Traver
     }
   };
 
+  // Sequential runs keep the history of returns once they have made this many
+  // visits (a parallel run decides before it starts: its scopes share it).
+  const std::size_t history_from = Concurrent || state.history.started() ? std::size_t(-1) : 16 * edges.size();
   bool capped = false;
   for(int pass = 0; dirty > 0 && !capped; ++pass) {
     const int d = (pass / 2) % Sweep_orders<Dimension>::number_of_directions;
@@ -295,6 +411,9 @@ bool run_sweeps(const Traversal_input<Law, Dimension, GrowthRate>& input, Traver
           left_dirty = true;
           continue;
         }
+        if constexpr(!Concurrent)
+          if(visits == history_from)
+            state.start_history();
         const std::uint32_t reverse = edges.reverse_arc(v, a);
         if(v < w)
           visit(std::uint32_t(a), reverse, v, w);
@@ -323,16 +442,16 @@ Traversal_result run_sweep_traversal(const Traversal_input<Law, Dimension, Growt
   if(input.edges.size() == 0)
     return result;
   Traversal_state<Law> state(n, input.edges.name_bound());
+  if(!input.settings.never_coarser)
+    state.start_history();
   std::size_t dirty = 0;
   for(std::uint32_t u = 0; u < n; ++u)
     if(changed.empty() || changed[u])
       dirty += flag_edges_of(u, input.graph, input.edges, state, Every_arc());
   result.capped = !run_sweeps(input, state, orders, dirty, Every_arc(), Ignore_vertex(), maximum_visits,
                               result.edge_visits, on_progress);
-  result.converged = !result.capped;
-  result.stalled_edges = state.flags.number_of_stalled();
-  if(result.stalled_edges > 0)
-    result.converged = false;
+  state.count_stalled(result.stalled_edges, result.cycling_edges);
+  result.converged = !result.capped && result.stalled_edges == 0;
   return result;
 }
 
