@@ -366,4 +366,65 @@ TEST_CASE("frozen sizes propagating both ways (frozen_vertex_gradation_ratio): 1
                MG::Invalid_input_error);
 }
 
+namespace {
+// A law that is not monotone: the free end of an edge takes the frozen end's
+// metric. On a chain 0 - 1 - 2 with both ends frozen at different metrics the
+// middle goes back and forth between them, forever: a cycle over two edges,
+// which no edge alone shows (each visit changes vertex 1).
+struct Copying_law : MG::Isotropic_gradation_law<K2>
+{
+  template <class EdgeView, class VertexView>
+  unsigned operator()(const EdgeView&, const VertexView& p, const VertexView& q, Metric& new_p, Metric& new_q,
+                      const MG::Gradation_settings&) const
+  {
+    if(p.frozen && !q.frozen && q.metric != p.metric) {
+      new_q = p.metric;
+      return MG::second_end_changed;
+    }
+    if(q.frozen && !p.frozen && p.metric != q.metric) {
+      new_p = q.metric;
+      return MG::first_end_changed;
+    }
+    return MG::no_change;
+  }
+};
+} // namespace
+
+TEST_CASE("a cycle over two edges (a vertex back to a tensor it had) stops the run early, reported as cycling")
+{
+  const Chain chain(3, 1.);
+  std::vector<unsigned char> frozen{1, 0, 1};
+  const std::vector<Eigen::Matrix2d> input{metric_from<2>(tensor_helpers::rotation_2(10), Eigen::Vector2d(1, 0.5)),
+                                           diagonal_2(1, 1),
+                                           metric_from<2>(tensor_helpers::rotation_2(70), Eigen::Vector2d(1, 0.25))};
+  const auto np = MG::parameters::vertex_point_map(point_map(chain.points, chain.g))
+                    .vertex_is_frozen_map(vector_map(frozen, chain.g))
+                    .gradation_law(Copying_law())
+                    .maximum_edge_visits(100000);
+  // The literal mode keeps the history from the start: vertex 1 takes one end's
+  // tensor, then the other's, and its return to the first is refused.
+  std::vector<Eigen::Matrix2d> M = input;
+  const auto r = MG::grade_metric_field(chain.g, vector_map(M, chain.g), np.never_coarser(false));
+  std::cout << "  literal mode: " << r.edge_visits << " visits, " << r.stalled_edges << " stalled, "
+            << r.cycling_edges << " cycling\n";
+  CHECK(!r.converged && !r.visit_cap_reached);
+  CHECK(r.stalled_edges == 1 && r.cycling_edges == 1);
+  CHECK(r.edge_visits <= 4);
+  CHECK(M[0] == input[0] && M[2] == input[2]);
+  CHECK(M[1] == input[0] || M[1] == input[2]);
+  // The default mode keeps it once the run has made 16 visits per edge.
+  std::vector<Eigen::Matrix2d> D = input;
+  const auto rd = MG::grade_metric_field(chain.g, vector_map(D, chain.g), np);
+  std::cout << "  default mode: " << rd.edge_visits << " visits, " << rd.stalled_edges << " stalled, "
+            << rd.cycling_edges << " cycling\n";
+  CHECK(!rd.converged && !rd.visit_cap_reached);
+  CHECK(rd.stalled_edges == 1 && rd.cycling_edges == 1);
+  CHECK(rd.edge_visits >= 32 && rd.edge_visits <= 36);
+  // A law that converges reports no cycling edge.
+  std::vector<Eigen::Matrix2d> S = input;
+  const auto rs = MG::grade_metric_field(chain.g, vector_map(S, chain.g),
+                                         MG::parameters::vertex_point_map(point_map(chain.points, chain.g)).never_coarser(false));
+  CHECK(rs.converged && rs.stalled_edges == 0 && rs.cycling_edges == 0);
+}
+
 TEST_MAIN()
