@@ -376,7 +376,7 @@ public:
     // A^-1/2 B A^-1/2 = W W^T with W = A^-1/2 E_B diag(1/h_B): no cancellation in forming it.
     const Frame W = A.frame * A.sizes.asDiagonal() * A.frame.transpose() * B.frame *
                     B.sizes.cwiseInverse().asDiagonal();
-    Eigen::SelfAdjointEigenSolver<Metric> c(Metric(W * W.transpose()), Eigen::EigenvaluesOnly);
+    const Metric C = W * W.transpose();
     const auto spread = [](const Spectral_form& s) { // lambda_max / lambda_min
       const FT r = s.sizes[0] / s.sizes[D - 1];
       return r * r;
@@ -389,7 +389,20 @@ public:
     const FT wide_eps = FT(std::numeric_limits<internal::Intersection_number_type<FT> >::epsilon());
     const FT rounding = 32 * D * (eps * (spread(A) + ratio(A.sizes[0], B.sizes[D - 1])) +
                                   wide_eps * (spread(B) + ratio(B.sizes[0], A.sizes[D - 1])));
-    return c.eigenvalues()[D - 1] > (1 + tolerance) * (1 + tolerance) + rounding;
+    const FT threshold = (1 + tolerance) * (1 + tolerance) + rounding;
+    // Most visits change nothing: an upper bound of the largest eigenvalue of
+    // C (positive semi-definite) below the threshold decides them without the
+    // eigensolver, and gives the same answer. The bounds: the largest absolute
+    // row sum (Gershgorin), and the trace, each rounded up by a relative 8 D eps.
+    FT trace = 0, row_bound = 0;
+    for(int i = 0; i < D; ++i) {
+      trace += C(i, i);
+      row_bound = (std::max)(row_bound, FT(C.row(i).cwiseAbs().sum()));
+    }
+    if((std::min)(trace, row_bound) * (1 + 8 * D * eps) <= threshold)
+      return false;
+    Eigen::SelfAdjointEigenSolver<Metric> c(C, Eigen::EigenvaluesOnly);
+    return c.eigenvalues()[D - 1] > threshold;
   }
 
   /// Matrix logarithm of a symmetric positive definite matrix, via the spectrum.
