@@ -264,6 +264,8 @@ template <class Metric>
 bool difference_is_positive_definite(const Metric& C, const Metric& B)
 {
   constexpr int D = Metric::RowsAtCompileTime;
+  if(!C.allFinite() || !B.allFinite())
+    return false; // nothing to certify (and no exact value to form)
   {
     typedef CGAL::Interval_nt<false> I;
     CGAL::Protect_FPU_rounding<true> rounding_toward_infinity;
@@ -333,6 +335,10 @@ template <class Metric, std::size_t N>
 Metric raised_above(const Metric& C, const std::array<const Metric*, N>& below)
 {
   if constexpr(has_exact_differences<typename Metric::Scalar>()) {
+    // A non-finite C (the algebra failed on sizes too far apart) is left as
+    // it is: grade_metric_field() reports it.
+    if(!C.allFinite())
+      return C;
     Metric raised;
     // 2^60 times the first margin exceeds C itself.
     if(raise_above(C, below, 60, raised))
@@ -342,7 +348,9 @@ Metric raised_above(const Metric& C, const std::array<const Metric*, N>& below)
     Metric sum = C;
     for(const Metric* B : below)
       sum += *B;
-    return raised_above(sum, below);
+    if(sum.allFinite() && raise_above(sum, below, 60, raised))
+      return raised;
+    return sum;
   } else {
     return C;
   }
