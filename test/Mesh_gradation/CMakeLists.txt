@@ -50,7 +50,7 @@ if(MESH_GRADATION_WITH_MPI)
   add_executable(test_distributed test_distributed.cpp)
   target_link_libraries(test_distributed PRIVATE CGAL::Mesh_gradation mesh_gradation_project_flags MPI::MPI_CXX
                                                  Boost::mpi Boost::serialization)
-  target_include_directories(test_distributed PRIVATE ${MESH_GRADATION_EXAMPLES_DIR})
+  target_include_directories(test_distributed PRIVATE ${MESH_GRADATION_EXAMPLES_DIR} ${PROJECT_SOURCE_DIR}/test)
   if(TARGET CGAL::TBB_support)
     target_link_libraries(test_distributed PRIVATE CGAL::TBB_support)
   endif()

@@ -34,6 +34,7 @@
 
 #include "medit_partition.h"
 
+#include "fuzz/invariant_checks.h"
 #include "graph_helpers.h"
 #include "tensor_helpers.h"
 #include "test_harness.h"
@@ -476,12 +477,14 @@ void check_tensors(const Setup& s, const Law& law, const std::string& law_name)
   bool copies_equal = false;
   const std::vector<Metric<D> > gathered = gather_on_0(part, M, n, copies_equal);
   bool ok = copies_equal;
-  double coarsest = 0, farthest = 0;
+  double farthest = 0;
   if(world().rank() == 0) {
+    // Never coarser, exactly (in rationals), as the sequential run promises.
+    std::size_t coarser = 0;
     for(std::size_t i = 0; i < n; ++i)
-      coarsest = std::min(coarsest, graph_helpers::worst_coarsening(input[i], gathered[i]));
+      coarser += !invariant_checks::is_exactly_not_coarser(input[i], gathered[i]);
     std::vector<Metric<D> > fixed = gathered;
-    ok = ok && grade_whole(s, fixed, grade).modified_vertices == 0 && coarsest > -1e-12;
+    ok = ok && grade_whole(s, fixed, grade).modified_vertices == 0 && coarser == 0;
     std::vector<Metric<D> > sequential = input;
     grade_whole(s, sequential, grade);
     std::vector<double> difference;

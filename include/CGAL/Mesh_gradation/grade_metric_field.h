@@ -77,7 +77,10 @@ by axis, by the algorithm of `grade_size_field()` (section \ref MGDiagonal): the
     \cgalParamDescription{the ratio \f$ \gamma_0 \f$ of the law}
     \cgalParamType{`double`, finite and \f$ > 1 \f$}
     \cgalParamDefault{`1.5`}
-    \cgalParamExtra{Checked even when `vertex_gradation_ratio_map` replaces it, and on an empty graph.}
+    \cgalParamExtra{Checked even when `vertex_gradation_ratio_map` replaces it, and on an empty graph.
+      No upper bound: up to the largest double; the seed, isotropic and physical-space laws clamp
+      the growth \f$ L \ln\gamma_0 \f$ where it exceeds every size of an edge, which changes no
+      result (user manual, section \ref MGSeedLaw).}
   \cgalParamNEnd
 
   \cgalParamNBegin{vertex_gradation_ratio_map}

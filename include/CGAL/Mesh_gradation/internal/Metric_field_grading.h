@@ -218,6 +218,7 @@ public:
     report.converged = report.converged && run.converged;
     report.visit_cap_reached = report.visit_cap_reached || run.capped;
     report.stalled_edges += run.stalled_edges;
+    report.cycling_edges += run.cycling_edges;
     report.edge_visits += run.edge_visits;
   }
 

@@ -260,7 +260,7 @@ inline void make_global(MPI_Comm comm, Gradation_report& report, std::uint64_t o
 {
   const std::vector<std::uint64_t> sums = sum_over_processes(
     comm, {owned_modified, distinct_ids, report.edge_visits, report.stalled_edges, report.converged ? 0u : 1u,
-           report.visit_cap_reached ? 1u : 0u, report.exchanged_bytes});
+           report.visit_cap_reached ? 1u : 0u, report.exchanged_bytes, report.cycling_edges});
   report.modified_vertices = std::size_t(sums[0]);
   report.number_of_vertices = std::size_t(sums[1]);
   report.number_of_edges = std::size_t(distinct_edges);
@@ -269,6 +269,7 @@ inline void make_global(MPI_Comm comm, Gradation_report& report, std::uint64_t o
   report.converged = sums[4] == 0;
   report.visit_cap_reached = sums[5] != 0;
   report.exchanged_bytes = std::size_t(sums[6]);
+  report.cycling_edges = std::size_t(sums[7]);
 }
 
 template <class ConcurrencyTag, class Graph, class SizeMap, class NamedParameters>
