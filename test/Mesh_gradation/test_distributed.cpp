@@ -19,7 +19,6 @@
 #include <CGAL/Mesh_gradation/distributed.h>
 
 #include <CGAL/Delaunay_triangulation_2.h>
-#include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Labeled_mesh_domain_3.h>
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
@@ -35,7 +34,6 @@
 #include "medit_partition.h"
 
 #include "fuzz/invariant_checks.h"
-#include "graph_helpers.h"
 #include "tensor_helpers.h"
 #include "test_harness.h"
 

@@ -29,8 +29,8 @@ namespace Mesh_gradation {
 namespace internal {
 namespace distributed {
 
-/// A well-spread hash (splitmix64's finalizer), so that structured ids spread
-/// evenly over the homes.
+/// A well-spread hash (splitmix64's finalizer), so that the pairs of ids of
+/// structured meshes spread evenly over the homes of edges.
 inline std::uint64_t mixed(std::uint64_t x)
 {
   x += 0x9e3779b97f4a7c15ull;
@@ -39,7 +39,9 @@ inline std::uint64_t mixed(std::uint64_t x)
   return x ^ (x >> 31);
 }
 
-inline int home_of(std::uint64_t id, int processes) { return int(mixed(id) % std::uint64_t(processes)); }
+/// The home process of a hashed key (the pairs of ids of edges: they have no
+/// order that equal ranges would cut evenly).
+inline int home_of(std::uint64_t key, int processes) { return int(mixed(key) % std::uint64_t(processes)); }
 
 /// The home of each id: P equal ranges of [smallest, largest].
 struct Id_ranges
@@ -117,14 +119,6 @@ struct Vertex_copies
   std::vector<unsigned char> is_shared;
   /// The number of distinct global ids whose home is this process.
   std::uint64_t ids_at_home = 0;
-
-  std::size_t number_of_copies() const
-  {
-    std::size_t n = 0;
-    for(const auto& s : shared)
-      n += s.size();
-    return n;
-  }
 };
 
 /// Collective. `id[i]` is the global id of vertex i, distinct on this
